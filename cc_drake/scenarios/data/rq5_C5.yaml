@@ -1,0 +1,21 @@
+# RQ5 (SPEC §8; the paper's causal-models table and its missing figures). Indices are 1-based,
+# as the paper's G1, L2. Ranges are [low, high]: gravity G1 = [-4.5, -1.0] is the paper's [-1.0, -4.5].
+name: rq5/C5
+description: "M2 (G -> L, G -> S) given G1 and S1. Cluster by lateral friction: L1 vs L2."
+causal_model:
+  name: M2
+  variables:
+    - factor: gravity
+      ranges: [[-4.5, -1.0], [-11.5, -8.0]]
+    - factor: lateral_friction
+      ranges: [[0.1, 0.28], [0.46, 0.64], [0.82, 1.0]]
+      parent: gravity
+      noise: [0, 1]
+    - factor: spinning_friction
+      ranges: [[0.001, 0.2008], [0.4006, 0.6004], [0.8002, 1.0]]
+      parent: gravity
+      noise: [0, 1]
+groups:
+  - when: {gravity: 1, spinning_friction: 1, lateral_friction: 1}
+  - when: {gravity: 1, spinning_friction: 1, lateral_friction: 2}
+seed: 0
