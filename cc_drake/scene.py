@@ -11,9 +11,12 @@ A :class:`Variation` is the scene of one cube, a ``Diagram`` of
   every 4 ms frame,
 
 with its own ``Simulator`` and Context. The factor values are applied
-through that Context where Drake allows it (mass and inertia, size, lateral
-friction, spinning friction) and at build time where it does not (gravity,
-a plant-wide setting). The Context after set-up is saved; :meth:`reset`
+through that Context where Drake allows it reliably (mass and inertia,
+spinning friction, the cube's start height) and at build time where it
+does not: gravity is a plant-wide setting, and the cube's edge and friction
+are written into its SDF before parsing (drake 1.51 can change both on a
+Context, but changing both crashed its broad phase a few steps later;
+reproduced, see docs/rollout.md). The Context after set-up is saved; :meth:`reset`
 restores it (~0.05 ms), so a variation is built once and runs any number of
 plans.
 """
@@ -21,19 +24,20 @@ plans.
 from __future__ import annotations
 
 import dataclasses
+import re
 
 import numpy as np
-from pydrake.geometry import Box, ProximityProperties, Role, RoleAssign
+from pydrake.geometry import Role
 from pydrake.math import RigidTransform
 from pydrake.multibody.parsing import Parser
-from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction, MultibodyPlantConfig
+from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.multibody.tree import SpatialInertia
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput
 
 from cc_drake.factors import Factors
-from cc_drake.models import CUBE_URL, STAGE_URL, TRIFINGER_URL, configure_parser
+from cc_drake.models import STAGE_URL, TRIFINGER_URL, configure_parser, model_path
 from cc_drake.systems.plan_source import (
     ACTION_DIM,
     EPISODE_DURATION,
@@ -42,8 +46,7 @@ from cc_drake.systems.plan_source import (
     HORIZON,
     NUM_FRAMES,
     START_POSITIONS,
-    add_plan_source,
-    set_plan,
+    PlanSource,
 )
 from cc_drake.systems.spinning_friction import SpinningFriction
 
@@ -105,6 +108,27 @@ def cube_friction(lateral_friction: float) -> float:
     return mu * surface / (2.0 * surface - mu)
 
 
+def cube_model_text(*, size: float, friction: float) -> str:
+    """The cube's SDF (``cube.sdf``) with another edge length (m) and friction coefficient.
+
+    The mass in the file stays the default; :class:`Variation` sets mass and
+    inertia on its Context.
+
+    >>> "0.05 0.05 0.05" in cube_model_text(size=0.05, friction=0.5)
+    True
+    """
+    text = model_path("cube.sdf").read_text()
+    text, boxes = re.subn(r"<size>[^<]*</size>", f"<size>{size!r} {size!r} {size!r}</size>", text)
+    text, mus = re.subn(
+        r"<drake:(mu_dynamic|mu_static)>[^<]*</drake:\1>",
+        lambda match: f"<drake:{match[1]}>{friction!r}</drake:{match[1]}>",
+        text,
+    )
+    if boxes != 2 or mus != 2:
+        raise RuntimeError(f"cube.sdf: expected 2 box sizes and 2 friction values, found {boxes}, {mus}")
+    return text
+
+
 class Variation:
     """The scene of one cube with fixed factors: a diagram, its Simulator and Context.
 
@@ -135,21 +159,27 @@ class Variation:
         configure_parser(parser)
         (self.robot,) = parser.AddModels(url=TRIFINGER_URL)
         (self.stage,) = parser.AddModels(url=STAGE_URL)
-        (self.cube,) = parser.AddModels(url=CUBE_URL)
+        # Size and friction are written into the cube's SDF text before it is
+        # parsed. drake 1.51.1 can change both on a Context or on the model
+        # (SceneGraph.ChangeShape, AssignRole), but changing both crashed it
+        # (a segfault in the broad phase, FCL) a few steps later, reproducibly.
+        (self.cube,) = parser.AddModelsFromString(
+            cube_model_text(size=self.factors.size, friction=cube_friction(
+                self.factors.lateral_friction)), "sdf"
+        )
         plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, self.factors.gravity])
         plant.Finalize()
         self.plant, self.scene_graph = plant, scene_graph
         self.cube_body = plant.GetBodyByName("cube", self.cube)
-        self.plan_source = add_plan_source(builder, plant, self.robot)
+        self.plan_source = PlanSource(builder, plant, self.robot)
         if self.config.spinning_friction:
-            spin = builder.AddSystem(SpinningFriction(plant, scene_graph, self.cube_body.index()))
+            spin = builder.AddSystem(SpinningFriction(plant, scene_graph, self.cube_body))
             spin.set_name("spinning_friction")
             builder.Connect(plant.get_contact_results_output_port(), spin.get_input_port(0))
+            builder.Connect(plant.get_state_output_port(self.cube), spin.get_input_port(1))
             builder.Connect(
-                plant.get_body_spatial_velocities_output_port(), spin.get_input_port(1)
+                spin.get_output_port(), plant.get_applied_generalized_force_input_port()
             )
-            builder.Connect(plant.get_state_output_port(self.cube), spin.get_input_port(2))
-            builder.Connect(spin.get_output_port(), plant.get_applied_spatial_force_input_port())
             self.spinning_friction = spin
         else:
             self.spinning_friction = None
@@ -172,27 +202,12 @@ class Variation:
         return list(inspector.GetGeometries(frame_id, role))
 
     def _ApplyFactors(self) -> None:
-        """Writes mass, size, friction and spinning friction into the Context."""
+        """Writes mass and inertia, spinning friction and the start pose into the Context."""
         f = self.factors
         plant_context = self.plant.GetMyMutableContextFromRoot(self.context)
-        sg_context = self.scene_graph.GetMyMutableContextFromRoot(self.context)
         self.cube_body.SetSpatialInertiaInBodyFrame(
             plant_context, SpatialInertia.SolidBoxWithMass(f.mass, f.size, f.size, f.size)
         )
-        source_id = self.plant.get_source_id()
-        inspector = self.scene_graph.model_inspector()
-        for role in (Role.kProximity, Role.kIllustration, Role.kPerception):
-            for geometry_id in self._CubeGeometries(role):
-                self.scene_graph.ChangeShape(
-                    sg_context, source_id, geometry_id, Box(f.size, f.size, f.size)
-                )
-        mu = cube_friction(f.lateral_friction)
-        for geometry_id in self._CubeGeometries(Role.kProximity):
-            properties = ProximityProperties(inspector.GetProximityProperties(geometry_id))
-            properties.UpdateProperty("material", "coulomb_friction", CoulombFriction(mu, mu))
-            self.scene_graph.AssignRole(
-                sg_context, source_id, geometry_id, properties, RoleAssign.kReplace
-            )
         if self.spinning_friction is not None:
             self.spinning_friction.SetParameters(
                 self.spinning_friction.GetMyMutableContextFromRoot(self.context),
@@ -225,7 +240,7 @@ class Variation:
         self.reset()
         self._plan_so_far = np.zeros((HORIZON, ACTION_DIM))
         self._failure = None
-        set_plan(self.plan_source, self._plan_so_far)
+        self.plan_source.set_plan(self._plan_so_far)
         self.simulator.Initialize()
 
     def step_knot(self, knot: int, action: np.ndarray) -> None:
@@ -239,7 +254,7 @@ class Variation:
         if self._failure is not None:
             return
         self._plan_so_far[knot:] = action
-        set_plan(self.plan_source, self._plan_so_far)
+        self.plan_source.set_plan(self._plan_so_far)
         # The source's trajectory is not part of the Context: touch the time so
         # that no output computed from the old trajectory stays cached.
         self.context.SetTime(self.context.get_time())
@@ -253,7 +268,7 @@ class Variation:
     def run(self, plan: np.ndarray) -> Episode:
         """Runs a whole (6, 9) plan (validated by the caller) from the start state."""
         self.begin()
-        set_plan(self.plan_source, plan)
+        self.plan_source.set_plan(plan)
         try:
             self.simulator.AdvanceTo(EPISODE_DURATION)
         except RuntimeError as error:

@@ -95,30 +95,41 @@ def plan_trajectory(plan: np.ndarray):
     return PiecewisePolynomial.ZeroOrderHold(breaks, samples)
 
 
-def add_plan_source(builder, plant, robot_instance):
-    """Adds the plan source to ``builder`` and connects it to the robot's PD.
+class PlanSource:
+    """The plan source of one diagram: Drake's ``TrajectorySource`` and its plan.
+
+    It also owns the trajectory object: pydrake's ``TrajectorySource`` keeps
+    a reference to the trajectory it is given (``UpdateTrajectory`` does not
+    copy it in drake 1.51.1), so a temporary trajectory freed by Python's
+    garbage collector left the source reading freed memory (a segfault a few
+    episodes later, reproduced with five diagrams in one process).
 
     Args:
         builder: the ``DiagramBuilder`` holding ``plant``.
         plant: a finalized ``MultibodyPlant`` whose robot joints carry
             ``drake:controller_gains`` (the built-in PD).
         robot_instance: the robot's ``ModelInstanceIndex``.
-    Returns:
-        The ``TrajectorySource`` (named ``plan_source``), holding the start pose
-        until :func:`set_plan` gives it a plan.
+
+    The source (named ``plan_source``) is connected to the robot's desired
+    state input and holds the start pose until :meth:`set_plan`.
     """
-    from pydrake.systems.primitives import TrajectorySource
-    from pydrake.trajectories import PiecewisePolynomial
 
-    hold = PiecewisePolynomial.ZeroOrderHold(
-        [0.0, EPISODE_DURATION], np.column_stack([START_POSITIONS, START_POSITIONS])
-    )
-    source = builder.AddSystem(TrajectorySource(hold, output_derivative_order=1))
-    source.set_name("plan_source")
-    builder.Connect(source.get_output_port(), plant.get_desired_state_input_port(robot_instance))
-    return source
+    def __init__(self, builder, plant, robot_instance):
+        from pydrake.systems.primitives import TrajectorySource
+        from pydrake.trajectories import PiecewisePolynomial
 
+        self._trajectory = PiecewisePolynomial.ZeroOrderHold(
+            [0.0, EPISODE_DURATION], np.column_stack([START_POSITIONS, START_POSITIONS])
+        )
+        self.system = builder.AddSystem(
+            TrajectorySource(self._trajectory, output_derivative_order=1)
+        )
+        self.system.set_name("plan_source")
+        builder.Connect(
+            self.system.get_output_port(), plant.get_desired_state_input_port(robot_instance)
+        )
 
-def set_plan(source, plan: np.ndarray) -> None:
-    """Gives a plan source a new (validated) plan."""
-    source.UpdateTrajectory(plan_trajectory(plan))
+    def set_plan(self, plan: np.ndarray) -> None:
+        """Gives the source a new (validated) (6, 9) plan."""
+        self._trajectory = plan_trajectory(plan)
+        self.system.UpdateTrajectory(self._trajectory)
