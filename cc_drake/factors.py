@@ -81,7 +81,9 @@ class Factors:
     def __post_init__(self) -> None:
         for name in FACTOR_NAMES:
             value = getattr(self, name)
-            if isinstance(value, bool) or not isinstance(value, (int, float)):
+            if isinstance(value, bool):
+                raise ValueError(f"Factors: {name} = {value!r} is invalid: must be a number")
+            if not isinstance(value, (int, float)):
                 try:
                     value = float(value)
                 except (TypeError, ValueError):
@@ -92,7 +94,7 @@ class Factors:
             object.__setattr__(self, name, value)
             _check(name, value)
 
-    def replace(self, **changes: float) -> "Factors":
+    def replace(self, **changes: float) -> Factors:
         """A copy with some factors changed (validated).
 
         >>> Factors().replace(size=0.05).size

@@ -311,6 +311,9 @@ class Episode:
 
 ARENA_RADIUS = 0.242
 """Inner radius of the arena wall, m."""
+ARENA_TOP = 1.0
+"""Height (m) above which the cube has left the arena (the wall is 0.25 m high;
+a light cube flung by a finger was seen to rise to 0.5 m and fall back)."""
 
 
 def _Frames(log, size: int) -> np.ndarray:
@@ -337,7 +340,7 @@ def _CheckCube(cube_states: np.ndarray) -> str | None:
             f"(z = {p_WC[frame, 2]:.4f} m)"
         )
     radius = np.hypot(p_WC[:, 0], p_WC[:, 1])
-    outside = np.flatnonzero(radius > ARENA_RADIUS + 0.05)
+    outside = np.flatnonzero((radius > ARENA_RADIUS + 0.05) | (p_WC[:, 2] > ARENA_TOP))
     if outside.size:
         frame = int(outside[0])
         return (
