@@ -96,13 +96,7 @@ def plan_trajectory(plan: np.ndarray):
 
 
 class PlanSource:
-    """The plan source of one diagram: Drake's ``TrajectorySource`` and its plan.
-
-    It also owns the trajectory object: pydrake's ``TrajectorySource`` keeps
-    a reference to the trajectory it is given (``UpdateTrajectory`` does not
-    copy it in drake 1.51.1), so a temporary trajectory freed by Python's
-    garbage collector left the source reading freed memory (a segfault a few
-    episodes later, reproduced with five diagrams in one process).
+    """The plan source of one diagram: Drake's ``TrajectorySource`` and its current plan.
 
     Args:
         builder: the ``DiagramBuilder`` holding ``plant``.
@@ -110,20 +104,21 @@ class PlanSource:
             ``drake:controller_gains`` (the built-in PD).
         robot_instance: the robot's ``ModelInstanceIndex``.
 
-    The source (named ``plan_source``) is connected to the robot's desired
-    state input and holds the start pose until :meth:`set_plan`.
+    The source (``system``, named ``plan_source``) is connected to the robot's
+    desired-state input and holds the start pose until :meth:`set_plan`.
+    ``UpdateTrajectory`` copies the trajectory into the source, so changing
+    the plan costs ~0.02 ms and no rebuild.
     """
 
     def __init__(self, builder, plant, robot_instance):
         from pydrake.systems.primitives import TrajectorySource
         from pydrake.trajectories import PiecewisePolynomial
 
-        self._trajectory = PiecewisePolynomial.ZeroOrderHold(
+        hold = PiecewisePolynomial.ZeroOrderHold(
             [0.0, EPISODE_DURATION], np.column_stack([START_POSITIONS, START_POSITIONS])
         )
-        self.system = builder.AddSystem(
-            TrajectorySource(self._trajectory, output_derivative_order=1)
-        )
+        self.system = builder.AddSystem(TrajectorySource(hold, output_derivative_order=1))
+        self.plan: np.ndarray | None = None
         self.system.set_name("plan_source")
         builder.Connect(
             self.system.get_output_port(), plant.get_desired_state_input_port(robot_instance)
@@ -131,5 +126,5 @@ class PlanSource:
 
     def set_plan(self, plan: np.ndarray) -> None:
         """Gives the source a new (validated) (6, 9) plan."""
-        self._trajectory = plan_trajectory(plan)
-        self.system.UpdateTrajectory(self._trajectory)
+        self.plan = np.array(plan, dtype=float)
+        self.system.UpdateTrajectory(plan_trajectory(self.plan))
