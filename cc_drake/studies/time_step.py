@@ -101,7 +101,12 @@ def _compare(step, model, run, reference_run, n_extremes: int) -> dict:
     trajectories, failed, seconds, scores = run
     ref_trajectories, _, _, ref_scores = reference_run
     error = np.linalg.norm(trajectories - ref_trajectories, axis=-1)  # (P, N, 198) m
-    extremes = error[:, :n_extremes]
+    # Only episodes where the reference cube moved (> 2 mm): in the others no
+    # finger touched the cube and every step agrees exactly.
+    travel = np.linalg.norm(ref_trajectories - ref_trajectories[:, :, :1], axis=-1).max(axis=-1)
+    moved = travel[:, :n_extremes] > 0.002
+    extremes = error[:, :n_extremes][moved]  # (M, 198)
+    relative = extremes.max(axis=-1) / travel[:, :n_extremes][moved]
     same_assignment = [np.array_equal(a.eval_assignment, b.eval_assignment)
                        for a, b in zip(scores, ref_scores, strict=True)]
     return {
@@ -112,6 +117,8 @@ def _compare(step, model, run, reference_run, n_extremes: int) -> dict:
         "max_error_mm_median": 1e3 * float(np.nanmedian(extremes.max(axis=-1))),
         "max_error_mm_p90": 1e3 * float(np.nanpercentile(extremes.max(axis=-1), 90)),
         "mean_error_mm_median": 1e3 * float(np.nanmedian(extremes.mean(axis=-1))),
+        "relative_error_median": float(np.nanmedian(relative)),
+        "moved_episodes": int(moved.sum()),
         "f1_mean": float(np.mean([s.c for s in scores])),
         "silhouette_mean": float(np.mean([s.s for s in scores])),
         "f1_abs_change_mean": float(np.mean([abs(a.c - b.c) for a, b in
@@ -124,21 +131,25 @@ def _compare(step, model, run, reference_run, n_extremes: int) -> dict:
 
 def format_time_step_study(study: dict) -> str:
     """The study's table, in Markdown."""
+    moved = study["rows"][0]["moved_episodes"]
     lines = [
+        f"Deviations over the {moved} episodes (of {study['num_plans'] * study['num_extremes']}) "
+        "in which the reference cube moved more than 2 mm.",
         f"Reference: {study['reference_ms']:g} ms hydroelastic. {study['num_plans']} random plans "
         f"x {study['num_extremes']} factor extremes for the deviation; a light-vs-heavy split "
         f"({study['per_group']} + {study['per_group']} fit, the same evaluation) for the scores.",
         "",
         "| step | contact | episode (ms) | failed | max dev. median / p90 (mm) | mean dev. "
-        "median (mm) | F1 mean | silhouette mean | abs. change of F1 / S vs ref. | same "
-        "assignment as ref. |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "median (mm) | max dev. / travel | F1 mean | silhouette mean | abs. change of F1 / S "
+        "vs ref. | same assignment as ref. |",
+        "|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for row in study["rows"]:
         lines.append(
             f"| {row['step_ms']:g} ms | {row['contact_model']} | {row['episode_ms']:.0f} | "
             f"{row['failed']} | {row['max_error_mm_median']:.1f} / {row['max_error_mm_p90']:.1f} | "
-            f"{row['mean_error_mm_median']:.1f} | {row['f1_mean']:.3f} | "
+            f"{row['mean_error_mm_median']:.1f} | {row['relative_error_median']:.2f} | "
+            f"{row['f1_mean']:.3f} | "
             f"{row['silhouette_mean']:.3f} | {row['f1_abs_change_mean']:.3f} / "
             f"{row['silhouette_abs_change_mean']:.3f} | {100 * row['same_assignment_fraction']:.0f}% |"
         )
