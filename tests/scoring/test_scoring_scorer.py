@@ -1,0 +1,229 @@
+"""The reward R = C + k·S: real scores, invariances, degenerate input, input errors."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+from sklearn.metrics import f1_score, silhouette_score
+from tslearn.metrics import cdist_dtw
+
+from cc_drake.scoring import (
+    DEFAULT_GAMMA,
+    DEGENERATE_REASONS,
+    Scorer,
+    ScoreResult,
+    soft_dtw_divergence_matrix,
+)
+from cc_drake.scoring.bench import synthetic_trajectories
+
+
+def _draw(seed, n_per_group=6, every=4, **kwargs):
+    """Fit and eval sets from one scenario; every `every`-th of 198 frames (fast)."""
+    rng = np.random.default_rng(seed)
+    fit_x, fit_z = synthetic_trajectories(n_per_group, rng=rng, **kwargs)
+    eval_x, eval_z = synthetic_trajectories(n_per_group, rng=rng, **kwargs)
+    return fit_x[:, ::every], fit_z, eval_x[:, ::every], eval_z
+
+
+SEPARABLE = {"amplitudes_mm": ((120.0, 150.0), (5.0, 10.0)), "heading_spread": 0.02}
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_well_separated_groups_score_c_one_and_s_near_one(seed):
+    result = Scorer().score(*_draw(seed, **SEPARABLE))
+    assert result.degenerate is None
+    assert result.c == 1.0
+    assert result.s > 0.9
+    assert result.r == pytest.approx(result.c + 0.1 * result.s)
+
+
+def test_c_and_s_are_sklearns_f1_and_silhouette_of_the_assignment():
+    fit_x, fit_z, eval_x, eval_z = _draw(0)
+    result = Scorer(silhouette_weight=0.3).score(fit_x, fit_z, eval_x, eval_z)
+    assert result.c == f1_score(eval_z, result.eval_assignment, pos_label=1)
+    D = np.maximum(soft_dtw_divergence_matrix(eval_x, gamma=DEFAULT_GAMMA), 0.0)
+    assert result.s == pytest.approx(
+        silhouette_score(D, result.eval_assignment, metric="precomputed"), rel=1e-12)
+    assert result.r == pytest.approx(result.c + 0.3 * result.s)
+
+
+@pytest.mark.slow  # ~5 s: tslearn compiles its DTW on first use
+def test_dtw_silhouette_is_the_originals_hard_dtw_silhouette():
+    fit_x, fit_z, eval_x, eval_z = _draw(1)
+    result = Scorer(silhouette="dtw").score(fit_x, fit_z, eval_x, eval_z)
+    expected = silhouette_score(cdist_dtw(eval_x), result.eval_assignment, metric="precomputed")
+    assert result.s == pytest.approx(expected, rel=1e-12)
+
+
+def test_one_distribution_gives_chance_c_and_silhouette_near_zero():
+    """Every trajectory the same path plus noise: the labels carry nothing."""
+    path = np.linspace(0.0, 1.0, 40)[:, None] * [0.05, 0.02, 0.0]
+    labels = np.repeat([0, 1], 6)
+    scorer, results = Scorer(), []
+    for seed in range(24):
+        rng = np.random.default_rng(seed)
+        fit_x, eval_x = (path + rng.normal(0.0, 2e-3, (12, 40, 3)) for _ in range(2))
+        results.append(scorer.score(fit_x, labels, eval_x, labels))
+    real = [r for r in results if r.degenerate is None]
+    assert len(real) >= 20
+    assert 0.3 < np.mean([r.c for r in real]) < 0.7
+    assert abs(np.mean([r.s for r in real])) < 0.1
+
+
+def test_scores_do_not_depend_on_the_order_of_objects():
+    fit_x, fit_z, eval_x, eval_z = _draw(2)
+    rng = np.random.default_rng(0)
+    fit_order, eval_order = rng.permutation(fit_z.size), rng.permutation(eval_z.size)
+    result = Scorer().score(fit_x, fit_z, eval_x, eval_z)
+    permuted = Scorer().score(fit_x[fit_order], fit_z[fit_order],
+                              eval_x[eval_order], eval_z[eval_order])
+    assert (permuted.c, permuted.s) == pytest.approx((result.c, result.s), rel=1e-12)
+    np.testing.assert_array_equal(permuted.eval_assignment, result.eval_assignment[eval_order])
+    np.testing.assert_array_equal(permuted.fit_assignment, result.fit_assignment[fit_order])
+
+
+def test_swapping_the_labels_swaps_the_assignment_and_the_positive_group():
+    fit_x, fit_z, eval_x, eval_z = _draw(3)
+    result = Scorer().score(fit_x, fit_z, eval_x, eval_z)
+    swapped = Scorer().score(fit_x, 1 - fit_z, eval_x, 1 - eval_z)
+    np.testing.assert_array_equal(swapped.eval_assignment, 1 - result.eval_assignment)
+    assert swapped.s == pytest.approx(result.s, rel=1e-12)
+    assert swapped.c == f1_score(eval_z, result.eval_assignment, pos_label=0)
+
+
+def test_downsampling_averages_frames_and_keeps_a_separable_score():
+    fit_x, fit_z, eval_x, eval_z = _draw(4, every=1, **SEPARABLE)
+    result = Scorer(downsample=3).score(fit_x, fit_z, eval_x, eval_z)
+    assert result.c == 1.0 and result.s > 0.9
+    assert Scorer(downsample=3)._downsampled(fit_x).shape == (12, 66, 3)
+
+
+def test_result_is_frozen_and_its_arrays_read_only():
+    result = Scorer().score(*_draw(5))
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        result.c = 1.0
+    with pytest.raises(ValueError):
+        result.eval_assignment[0] = 1
+    assert isinstance(result, ScoreResult)
+
+
+def _assert_worst(result, reason, k=0.1):
+    assert result.degenerate == reason
+    assert (result.c, result.s, result.r) == (0.0, -1.0, -k)
+
+
+def _with(x, index, value):
+    x = x.copy()
+    x[index] = value
+    return x
+
+
+@pytest.mark.parametrize("which", ["fit", "eval"])
+@pytest.mark.parametrize(
+    "index, value, reason",
+    [
+        ((2,), np.nan, "failed episode"),
+        ((1, 4, 0), np.nan, "non-finite trajectory"),
+        ((0, 0, 2), np.inf, "non-finite trajectory"),
+        ((3, 9, 1), -np.inf, "non-finite trajectory"),
+    ],
+)
+def test_failed_episodes_and_non_finite_values_give_the_worst_result(which, index, value, reason):
+    fit_x, fit_z, eval_x, eval_z = _draw(6)
+    if which == "fit":
+        fit_x = _with(fit_x, index, value)
+    else:
+        eval_x = _with(eval_x, index, value)
+    scorer = Scorer(silhouette_weight=0.2)
+    result = scorer.score(fit_x, fit_z, eval_x, eval_z)
+    _assert_worst(result, reason, k=0.2)
+    assert result.eval_assignment.tolist() == [-1] * 12
+    assert scorer.degenerate_counts[reason] == 1 and scorer.n_scored == 1
+    assert sum(scorer.degenerate_counts.values()) == 1
+
+
+@pytest.mark.parametrize("which", ["fit", "eval"])
+def test_identical_trajectories_give_the_worst_result(which):
+    fit_x, fit_z, eval_x, eval_z = _draw(7)
+    if which == "fit":
+        fit_x = np.repeat(fit_x[:1], fit_x.shape[0], axis=0)
+    else:
+        eval_x = np.repeat(eval_x[:1], eval_x.shape[0], axis=0)
+    scorer = Scorer()
+    _assert_worst(scorer.score(fit_x, fit_z, eval_x, eval_z), "identical trajectories")
+    assert scorer.degenerate_counts["identical trajectories"] == 1
+
+
+def test_everything_assigned_to_one_group_gives_the_worst_result():
+    fit_x, fit_z, eval_x, eval_z = _draw(8, **SEPARABLE)
+    heavy_only = eval_x[eval_z == 1]  # all near one medoid
+    labels = np.repeat([0, 1], 3)
+    scorer = Scorer()
+    result = scorer.score(fit_x, fit_z, heavy_only, labels)
+    _assert_worst(result, "one cluster")
+    assert result.eval_assignment.tolist() == [1] * 6  # the assignment is still reported
+    assert sorted(set(result.fit_assignment.tolist())) == [0, 1]
+    assert scorer.degenerate_counts == {**dict.fromkeys(DEGENERATE_REASONS, 0), "one cluster": 1}
+
+
+def test_the_worst_result_ranks_below_every_real_result():
+    scorer = Scorer()
+    real = [scorer.score(*_draw(seed)).r for seed in range(5)]
+    fit_x, fit_z, eval_x, eval_z = _draw(0)
+    worst = scorer.score(_with(fit_x, (0,), np.nan), fit_z, eval_x, eval_z).r
+    assert worst <= min(real)
+
+
+def test_tslearn_clustering_option_also_counts_degenerate_input():
+    fit_x, fit_z, eval_x, eval_z = _draw(9)
+    scorer = Scorer(clustering="tslearn")
+    result = scorer.score(fit_x, fit_z, _with(eval_x, (0,), np.nan), eval_z)
+    _assert_worst(result, "failed episode")
+
+
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        (lambda f, fz, e, ez: (f[0], fz, e, ez), "fit_trajectories must have shape"),
+        (lambda f, fz, e, ez: (f, fz, e[..., None], ez), "eval_trajectories must have shape"),
+        (lambda f, fz, e, ez: (f[:1], fz[:1], e, ez), "at least 2"),
+        (lambda f, fz, e, ez: (f, fz, e[:2], ez[:2]), "at least 3"),
+        (lambda f, fz, e, ez: (f, fz[:-1], e, ez), r"fit_labels must have shape \(12,\)"),
+        (lambda f, fz, e, ez: (f, fz, e, ez[None]), "eval_labels must have shape"),
+        (lambda f, fz, e, ez: (f, 2 * fz, e, ez), "exactly 0/1"),
+        (lambda f, fz, e, ez: (f, fz, e, np.zeros_like(ez)), "both groups present"),
+        (lambda f, fz, e, ez: (f, fz, e, ez + 0.5), "exactly 0/1"),
+        (lambda f, fz, e, ez: (f, fz.astype(str), e, ez), "exactly 0/1"),
+        (lambda f, fz, e, ez: (f, fz, e[:, :-1], ez), "differ in shape"),
+        (lambda f, fz, e, ez: (f, fz, e[..., :2], ez), "differ in shape"),
+        (lambda f, fz, e, ez: ("abc", fz, e, ez), "numeric array"),
+    ],
+)
+def test_wrong_input_raises_value_error_naming_the_problem(change, message):
+    scorer = Scorer()
+    with pytest.raises(ValueError, match=message):
+        scorer.score(*change(*_draw(10)))
+    assert scorer.n_scored == 0
+
+
+@pytest.mark.parametrize(
+    "kwargs, message",
+    [
+        ({"gamma": 0.0}, "gamma"),
+        ({"clustering": "kmeans"}, "clustering"),
+        ({"silhouette": "euclidean"}, "silhouette"),
+        ({"silhouette_weight": -0.1}, "silhouette_weight"),
+        ({"silhouette_weight": np.nan}, "silhouette_weight"),
+        ({"downsample": 0}, "downsample"),
+        ({"downsample": 1.5}, "downsample"),
+    ],
+)
+def test_bad_scorer_settings_raise(kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        Scorer(**kwargs)
+
+
+def test_original_recipe_settings():
+    scorer = Scorer.original_recipe()
+    assert (scorer.gamma, scorer.clustering, scorer.silhouette) == (0.5, "tslearn", "dtw")
+    assert scorer.silhouette_weight == 0.1
