@@ -26,9 +26,10 @@ from cc_drake.scoring.divergence import (
     soft_dtw_matrix,
     soft_dtw_matrix_and_cross,
 )
-from cc_drake.scoring.scorer import DEGENERATE_REASONS, Scorer, ScoreResult
+from cc_drake.scoring.scorer import DEFAULT_RESOLUTION, DEGENERATE_REASONS, Scorer, ScoreResult
 
 __all__ = [
+    "DEFAULT_RESOLUTION",
     "DEFAULT_GAMMA",
     "DEGENERATE_REASONS",
     "ORIGINAL_GAMMA",

@@ -15,7 +15,7 @@ import time
 import numpy as np
 
 from cc_drake.scoring.divergence import DEFAULT_GAMMA, soft_dtw_matrix
-from cc_drake.scoring.scorer import Scorer
+from cc_drake.scoring.scorer import DEFAULT_RESOLUTION, Scorer
 
 __all__ = [
     "STUDY_VARIANTS",
@@ -275,7 +275,10 @@ def run_gamma_study(
         study["downsample"].append(row)
     study["units"] = {
         "metres": _scores(Scorer(), seeds, {}),
-        "millimetres": _scores(Scorer(gamma=DEFAULT_GAMMA * 1e6), seeds, {}, scale=1e3),
+        "millimetres": _scores(
+            Scorer(gamma=DEFAULT_GAMMA * 1e6, resolution=DEFAULT_RESOLUTION * 1e3), seeds, {},
+            scale=1e3,
+        ),
     }
     study["original"] = {"seeds": len(original_seeds)}
     if len(original_seeds):

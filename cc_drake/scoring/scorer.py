@@ -73,6 +73,10 @@ class _Degenerate(Exception):
         self.eval_assignment = eval_assignment
 
 
+DEFAULT_RESOLUTION = 1e-4
+"""Positions are rounded to 0.1 mm before scoring (see :class:`Scorer`)."""
+
+
 class Scorer:
     """Scores plans: ``score(fit_trajectories, fit_labels, eval_trajectories, eval_labels)``.
 
@@ -80,7 +84,13 @@ class Scorer:
     default) or "tslearn" (the original's soft-DTW k-means, ~1.5 s). silhouette:
     "divergence" (the soft-DTW divergence) or "dtw" (hard DTW, as the original).
     silhouette_weight: k in R = C + k·S. downsample: average every `downsample`
-    consecutive frames before scoring (1: off). ``degenerate_counts`` counts the
+    consecutive frames before scoring (1: off). resolution: positions are rounded to
+    this grid (m) before scoring, like a tracker's resolution (0: off). The default
+    0.1 mm matters: a simulated cube at rest sinks into its compliant contact by a
+    few micrometres that depend on its weight, so without it a plan that never
+    touches the cubes "separates" light from heavy by sinking depth alone (C = 1,
+    S = 0.95 seen); rounded, such cubes are identical and score the worst result.
+    ``degenerate_counts`` counts the
     degenerate results by reason; ``n_scored`` counts all results.
 
     >>> t = np.linspace(0.0, 1.0, 30)[None, :, None]
@@ -101,6 +111,7 @@ class Scorer:
         silhouette: str = "divergence",
         silhouette_weight: float = 0.1,
         downsample: int = 1,
+        resolution: float = DEFAULT_RESOLUTION,
     ):
         self.gamma = _check_gamma(gamma)
         if clustering not in ("kmedoids", "tslearn"):
@@ -115,6 +126,9 @@ class Scorer:
         self.silhouette = silhouette
         self.silhouette_weight = float(silhouette_weight)
         self.downsample = int(downsample)
+        if not (np.isfinite(resolution) and resolution >= 0.0):
+            raise ValueError(f"resolution must be finite and ≥ 0 (m), got {resolution!r}")
+        self.resolution = float(resolution)
         self.degenerate_counts: dict[str, int] = dict.fromkeys(DEGENERATE_REASONS, 0)
         self.n_scored = 0
 
@@ -157,7 +171,7 @@ class Scorer:
     def _score(self, fit_x, fit_z, eval_x, eval_z) -> ScoreResult:
         for x in (fit_x, eval_x):
             _check_trajectories_usable(x)
-        fit_x, eval_x = self._downsampled(fit_x), self._downsampled(eval_x)
+        fit_x, eval_x = self._prepared(fit_x), self._prepared(eval_x)
         fit_clusters, eval_clusters, eval_sdtw = self._cluster(fit_x, eval_x)
         to_group = map_clusters_to_groups(fit_clusters, fit_z)
         fit_groups, eval_groups = to_group[fit_clusters], to_group[eval_clusters]
@@ -217,6 +231,12 @@ class Scorer:
             distance = np.maximum(divergence_from_soft_dtw(eval_sdtw, self_sdtw, self_sdtw), 0.0)
         np.fill_diagonal(distance, 0.0)
         return distance
+
+    def _prepared(self, x: np.ndarray) -> np.ndarray:
+        """Rounded to the resolution grid, then downsampled."""
+        if self.resolution > 0.0:
+            x = np.round(x / self.resolution) * self.resolution
+        return self._downsampled(x)
 
     def _downsampled(self, x: np.ndarray) -> np.ndarray:
         """Means of `downsample` consecutive frames (a short last block is dropped)."""

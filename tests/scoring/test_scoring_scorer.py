@@ -39,7 +39,7 @@ def test_well_separated_groups_score_c_one_and_s_near_one(seed):
 
 def test_c_and_s_are_sklearns_f1_and_silhouette_of_the_assignment():
     fit_x, fit_z, eval_x, eval_z = _draw(0)
-    result = Scorer(silhouette_weight=0.3).score(fit_x, fit_z, eval_x, eval_z)
+    result = Scorer(silhouette_weight=0.3, resolution=0.0).score(fit_x, fit_z, eval_x, eval_z)
     assert result.c == f1_score(eval_z, result.eval_assignment, pos_label=1)
     D = np.maximum(soft_dtw_divergence_matrix(eval_x, gamma=DEFAULT_GAMMA), 0.0)
     assert result.s == pytest.approx(
@@ -50,7 +50,7 @@ def test_c_and_s_are_sklearns_f1_and_silhouette_of_the_assignment():
 @pytest.mark.slow  # ~5 s: tslearn compiles its DTW on first use
 def test_dtw_silhouette_is_the_originals_hard_dtw_silhouette():
     fit_x, fit_z, eval_x, eval_z = _draw(1)
-    result = Scorer(silhouette="dtw").score(fit_x, fit_z, eval_x, eval_z)
+    result = Scorer(silhouette="dtw", resolution=0.0).score(fit_x, fit_z, eval_x, eval_z)
     expected = silhouette_score(cdist_dtw(eval_x), result.eval_assignment, metric="precomputed")
     assert result.s == pytest.approx(expected, rel=1e-12)
 
@@ -227,3 +227,23 @@ def test_original_recipe_settings():
     scorer = Scorer.original_recipe()
     assert (scorer.gamma, scorer.clustering, scorer.silhouette) == (0.5, "tslearn", "dtw")
     assert scorer.silhouette_weight == 0.1
+
+
+def test_micrometre_differences_below_the_resolution_do_not_separate():
+    """Resting cubes that differ only by how far they sink (um) give the worst result."""
+    rng = np.random.default_rng(0)
+    sink = np.concatenate([rng.uniform(0.4e-6, 2.1e-6, 6), rng.uniform(4.9e-6, 5.6e-6, 6)])
+    resting = np.zeros((12, 198, 3))
+    resting[:, :, 2] = 0.0375 - sink[:, None]
+    labels = np.repeat([0, 1], 6)
+    scorer = Scorer()
+    result = scorer.score(resting[::2], labels[::2], resting[1::2], labels[1::2])
+    assert result.degenerate is not None and result.r == pytest.approx(-0.1)
+    # Without the resolution the sinking depth alone separates the groups.
+    raw = Scorer(resolution=0.0).score(resting[::2], labels[::2], resting[1::2], labels[1::2])
+    assert raw.c == 1.0
+
+
+def test_resolution_must_be_non_negative():
+    with pytest.raises(ValueError, match="resolution"):
+        Scorer(resolution=-1e-4)
