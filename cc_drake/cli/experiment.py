@@ -1,0 +1,108 @@
+"""``cc-drake experiment``: run one of the paper's research questions end to end.
+
+Examples::
+
+    cc-drake experiment rq1 --factor mass --profile quick --out results/demo
+    cc-drake experiment rq1 --planner cem --profile default --seeds 3
+    cc-drake experiment rq4 --factor size --profile paper --backend processes
+
+Rerunning the same command with the same ``--out`` resumes an interrupted run; finished
+cells and seeds are skipped. ``experiments/rq1.py`` ... ``rq5.py`` are the same command
+with the research question fixed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+DESCRIPTION = (
+    "For each cell (scenario) of a research question and each seed: draw the fit, eval "
+    "and test objects, search a plan with the planner (reward R = C + 0.1 S on the eval "
+    "set), then score the best plan on the test set. Writes the results folder: "
+    "config.yaml, versions.json, cells/<cell>/seed_<k>/..., results.json/.csv, "
+    "summary.csv and table.md (the paper's table layout with its values beside ours). "
+    "Rerun the same command to resume."
+)
+
+
+def add_options(parser: argparse.ArgumentParser) -> None:
+    """The options shared by the subcommand and the experiments/rqN.py scripts."""
+    parser.add_argument("--planner", default="cem", help="cem (default) or ppo")
+    parser.add_argument("--factor", default=None,
+                        help="run only this factor's cells (rq1-rq4; the main factor for rq4): "
+                        "mass, size, lateral_friction, spinning_friction, gravity")
+    parser.add_argument("--profile", default="default",
+                        help="quick (4 plans x 4 iterations, 5+5 objects, 1 seed), default "
+                        "(5 x 20, 10+10, 3 seeds) or paper (5 x 100, 10+10, 5 seeds)")
+    parser.add_argument("--seed", type=int, default=0, help="first seed (default 0)")
+    parser.add_argument("--seeds", type=int, default=None,
+                        help="number of seeds: seed, seed+1, ... (default: the profile's)")
+    parser.add_argument("--iterations", type=int, default=None,
+                        help="override the profile's CEM iterations")
+    parser.add_argument("--plans", type=int, default=None,
+                        help="override the profile's CEM plans per iteration")
+    parser.add_argument("--objects", type=int, default=None,
+                        help="override the profile's objects per group in every set")
+    parser.add_argument("--out", type=Path, default=None,
+                        help="results folder (default: results/<rq>_<planner>_<profile>"
+                        "[_<factor>])")
+    parser.add_argument("--backend", default="threads",
+                        help="rollout backend: threads (default), processes or serial")
+    parser.add_argument("--workers", type=int, default=None,
+                        help="rollout workers (default 2; 1 for serial)")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar, no table")
+
+
+def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    """Register the ``experiment`` subcommand; its ``func`` is :func:`run`."""
+    parser = subparsers.add_parser(
+        "experiment", help="run a research question (rq1-rq5) and write a results folder",
+        description=DESCRIPTION,
+    )
+    parser.add_argument("rq", help="research question: rq1, rq2, rq3, rq4 or rq5")
+    add_options(parser)
+    parser.set_defaults(func=run)
+    return parser
+
+
+def run(args: argparse.Namespace) -> int:
+    """Resolve the config, run the experiment, print table.md. Returns the exit code."""
+    from cc_drake.experiment import resolve_config, run_experiment
+
+    config = resolve_config(
+        rq=args.rq, planner=args.planner, profile=args.profile, factor=args.factor,
+        seed=args.seed, seeds=args.seeds, n_iterations=args.iterations, n_plans=args.plans,
+        objects=args.objects,
+    )
+    out = args.out
+    if out is None:
+        suffix = f"_{config.factor}" if config.factor else ""
+        out = Path("results") / f"{config.rq}_{config.planner}_{config.profile}{suffix}"
+    try:
+        report = run_experiment(config=config, out=out, backend=args.backend,
+                                workers=args.workers, quiet=args.quiet)
+    except KeyboardInterrupt:
+        print(f"\ninterrupted: every finished iteration is saved in {out}; rerun the same "
+              "command to resume", file=sys.stderr)
+        return 130
+    if not args.quiet:
+        print(report.table)
+        print(f"results: {report.out}", file=sys.stderr)
+    return 0
+
+
+def script_main(rq: str, argv: list[str] | None = None) -> int:
+    """``experiments/<rq>.py``: the subcommand with the research question fixed."""
+    parser = argparse.ArgumentParser(
+        prog=f"{rq}.py", description=f"{rq.upper()}: " + DESCRIPTION
+    )
+    add_options(parser)
+    args = parser.parse_args(argv)
+    args.rq, args.command = rq, "experiment"
+    try:
+        return run(args)
+    except (ValueError, FileNotFoundError, PermissionError) as error:
+        print(f"{rq}.py: error: {error}", file=sys.stderr)
+        return 2

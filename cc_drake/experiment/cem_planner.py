@@ -1,0 +1,103 @@
+"""CEM (:mod:`cc_drake.planners.cem`) as a planner of the experiment runner.
+
+Each iteration: ask a batch of plans, evaluate it with the problem's objective (one
+engine call on fit + eval objects), tell CEM the rewards and the info (c, s, n_failed),
+then checkpoint ``CEM.state_dict()`` and the iteration's row. The CEM state holds its
+generator state and the distribution, so a resumed search draws the same plans as an
+uninterrupted one and ends with a bitwise-identical best plan.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+from collections.abc import Callable, Mapping
+from typing import Any
+
+import numpy as np
+
+from cc_drake.experiment.protocol import IterationRow, SearchOutcome, SearchProblem
+from cc_drake.planners import CEM, CEMConfig
+
+__all__ = ["CEMPlanner"]
+
+
+class CEMPlanner:
+    """The runner's CEM: ``search(problem, *, checkpoint, callback)``.
+
+    settings: :class:`cc_drake.experiment.config.SearchSettings`; the seed comes from
+    the problem (derived per cell and seed).
+    """
+
+    name = "cem"
+
+    def __init__(self, settings):
+        self.settings = settings
+        self.n_iterations = int(settings.n_iterations)
+
+    def config(self, seed: int) -> CEMConfig:
+        """The CEMConfig of one cell and seed."""
+        return CEMConfig(**dataclasses.asdict(self.settings), seed=int(seed))
+
+    def _restore(self, state: Mapping[str, Any] | None, seed: int) -> CEM:
+        config = self.config(seed)
+        if state is None:
+            return CEM(config)
+        if "cem" not in state:
+            raise ValueError("its state has no 'cem' entry")
+        return CEM.from_state_dict(config, state["cem"])
+
+    def check_state(self, state: Mapping[str, Any], *, seed: int) -> None:
+        """ValueError unless ``state`` restores a CEM with this config and seed."""
+        self._restore(state, seed)
+
+    def search(
+        self,
+        problem: SearchProblem,
+        *,
+        checkpoint,
+        callback: Callable[[IterationRow], None] | None = None,
+    ) -> SearchOutcome:
+        """Run (or resume) CEM to ``n_iterations``; the best plan of all iterations."""
+        try:
+            cem = self._restore(checkpoint.load(), problem.seed)
+        except ValueError as error:
+            raise checkpoint.fail(str(error)) from None
+        if cem.iteration != len(checkpoint.rows):
+            raise checkpoint.fail(
+                f"its CEM state is at iteration {cem.iteration} but it has "
+                f"{len(checkpoint.rows)} rows"
+            )
+        objective = problem.objective
+        while not cem.done:
+            start = time.perf_counter()
+            plans = cem.ask()
+            rewards, info = objective(plans)
+            record = cem.tell(plans, rewards, info)
+            row = IterationRow(
+                iteration=record.iteration,
+                best_reward=record.best_reward,
+                mean_reward=record.mean_reward,
+                elite_rewards=record.elite_rewards,
+                c=record.best_info.get("c", math.nan),
+                s=record.best_info.get("s", math.nan),
+                best_so_far=record.best_so_far,
+                n_failed=int(np.sum(info["n_failed"])),
+                seconds=time.perf_counter() - start,
+                sim_seconds=objective.last_sim_seconds,
+                score_seconds=objective.last_score_seconds,
+            )
+            checkpoint.save({"cem": cem.state_dict()}, row)
+            if callback is not None:
+                callback(row)
+        result = cem.result()
+        if result.best_plan is None:
+            raise RuntimeError(f"{problem.cell}: CEM found no plan with a finite reward")
+        return SearchOutcome(
+            best_plan=result.best_plan,
+            best_reward=result.best_reward,
+            best_info=result.best_info,
+            best_iteration=result.best_iteration,
+            rows=list(checkpoint.rows),
+        )

@@ -1,0 +1,105 @@
+"""The objective of a search: plans -> rollouts on the fit and eval objects -> rewards.
+
+For a batch of P plans the rollout engine simulates every plan on the fit and the
+evaluation objects together (one parallel ``engine.run`` call, fit objects first); each
+plan's episodes are split with ``RolloutResult.subset`` and scored by the
+:class:`cc_drake.scoring.Scorer` (SPEC §6): q_M fitted on the fit trajectories, the
+evaluation trajectories assigned, R = C + k·S. A failed episode (an all-NaN trajectory)
+makes the scorer return its worst result, never an exception.
+
+The objective also keeps the wall time spent simulating and scoring, so the experiment
+can say where its time goes.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["PlanObjective", "PlanScore"]
+
+
+@dataclass(frozen=True)
+class PlanScore:
+    """One plan's reward and the episodes behind it.
+
+    score: the :class:`cc_drake.scoring.ScoreResult` (c, s, r, assignments, degenerate).
+    rollout: the :class:`cc_drake.rollout.RolloutResult` over fit + eval objects
+    (trajectories (N_fit + N_eval, 198, 3), metres).
+    """
+
+    score: object
+    rollout: object
+
+    @property
+    def n_failed(self) -> int:
+        """Failed episodes of this plan (fit and eval)."""
+        return int(self.rollout.num_failed)
+
+
+class PlanObjective:
+    """Batch of plans (P, 6, 9) -> rewards (P,) and info {"c", "s", "n_failed"} (P,).
+
+    engine: a :class:`cc_drake.rollout.RolloutEngine` over the fit objects followed by
+    the eval objects (built once per cell and seed, reused for every batch). scorer: a
+    :class:`cc_drake.scoring.Scorer`. fit_labels (N_fit,), eval_labels (N_eval,): the
+    true groups, 0/1. ``sim_seconds`` / ``score_seconds``: wall time so far; ``last_*``:
+    of the latest call.
+    """
+
+    def __init__(self, *, engine, scorer, fit_labels, eval_labels):
+        self.engine = engine
+        self.scorer = scorer
+        self.fit_labels = np.asarray(fit_labels, dtype=np.int64)
+        self.eval_labels = np.asarray(eval_labels, dtype=np.int64)
+        n_fit, n_eval = len(self.fit_labels), len(self.eval_labels)
+        if len(engine) != n_fit + n_eval:
+            raise ValueError(
+                f"PlanObjective: the engine has {len(engine)} objects, not the "
+                f"{n_fit} fit + {n_eval} eval objects"
+            )
+        self.fit_indices = np.arange(n_fit)
+        self.eval_indices = np.arange(n_fit, n_fit + n_eval)
+        self.sim_seconds = self.score_seconds = 0.0
+        self.last_sim_seconds = self.last_score_seconds = 0.0
+        self.n_plans = 0
+
+    def __call__(self, plans) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+        """rewards (P,) = R of each plan; info: c (P,), s (P,), n_failed (P,) episodes."""
+        scored = self.evaluate(plans)
+        rewards = np.array([p.score.r for p in scored], dtype=float)
+        info = {
+            "c": np.array([p.score.c for p in scored], dtype=float),
+            "s": np.array([p.score.s for p in scored], dtype=float),
+            "n_failed": np.array([p.n_failed for p in scored], dtype=float),
+        }
+        return rewards, info
+
+    def evaluate(self, plans) -> list[PlanScore]:
+        """Simulate a (6, 9) plan or a (P, 6, 9) batch in one engine call; score each."""
+        start = time.perf_counter()
+        rollouts = self.engine.run(plans)
+        self.last_sim_seconds = time.perf_counter() - start
+        self.sim_seconds += self.last_sim_seconds
+        start = time.perf_counter()
+        scored = [PlanScore(score=self._score(r), rollout=r) for r in rollouts]
+        self.last_score_seconds = time.perf_counter() - start
+        self.score_seconds += self.last_score_seconds
+        self.n_plans += len(rollouts)
+        return scored
+
+    def score_rollout(self, rollout):
+        """Score episodes already simulated on this engine's objects (e.g. PPO's batch
+        episode from ``engine.begin``/``step_knot``/``episodes``): a ScoreResult."""
+        start = time.perf_counter()
+        score = self._score(rollout)
+        self.last_score_seconds = time.perf_counter() - start
+        self.score_seconds += self.last_score_seconds
+        return score
+
+    def _score(self, rollout):
+        fit = rollout.trajectories[self.fit_indices]
+        evaluation = rollout.trajectories[self.eval_indices]
+        return self.scorer.score(fit, self.fit_labels, evaluation, self.eval_labels)

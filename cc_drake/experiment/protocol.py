@@ -1,0 +1,211 @@
+"""What the experiment runner gives a planner and what it gets back.
+
+A planner plugs into the runner by satisfying :class:`Planner`::
+
+    class MyPlanner:
+        name = "mine"                  # the --planner value
+        n_iterations = 100             # for the progress bar
+        def check_state(self, state, *, seed): ...      # ValueError if unusable
+        def search(self, problem, *, checkpoint, callback=None) -> SearchOutcome: ...
+
+``search`` receives a :class:`SearchProblem` (the objective, the engine, the scorer,
+the fit and eval objects and the planner's seed). After every iteration it must call
+``checkpoint.save(state, row)`` with its complete state as JSON data and the
+iteration's :class:`IterationRow` (the runner's store writes ``checkpoint.json`` and
+``iterations.csv`` atomically), then ``callback(row)`` if given. On entry it must call
+``checkpoint.load()``: a state (what it last saved) means resume from there, so that a
+killed and restarted run ends exactly as an uninterrupted one. Files a planner needs
+besides the JSON state (e.g. a policy network) go in ``checkpoint.directory``, written
+before the ``save`` that refers to them.
+
+:func:`make_planner` returns the planner of a config: :class:`CEMPlanner` for "cem";
+for "ppo", ``cc_drake.planners.ppo.experiment_planner(config)``, which the PPO module
+provides (a clear ValueError until it exists).
+"""
+
+from __future__ import annotations
+
+import importlib
+import math
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import Any, Protocol, runtime_checkable
+
+import numpy as np
+
+__all__ = [
+    "ITERATION_COLUMNS",
+    "IterationRow",
+    "Planner",
+    "SearchOutcome",
+    "SearchProblem",
+    "make_planner",
+]
+
+ITERATION_COLUMNS: tuple[str, ...] = (
+    "iteration", "best_reward", "mean_reward", "elite_rewards", "c", "s", "best_so_far",
+    "n_failed", "seconds", "sim_seconds", "score_seconds",
+)
+"""The columns of ``iterations.csv``; elite_rewards is ";"-joined, best first."""
+
+
+def encode_float(value: float) -> float | str:
+    """A float as JSON data: non-finite values become "nan", "inf", "-inf"."""
+    value = float(value)
+    return value if math.isfinite(value) else str(value)
+
+
+@dataclass(frozen=True)
+class IterationRow:
+    """One search iteration (a row of ``iterations.csv``).
+
+    best_reward, mean_reward: best and mean R of the iteration's batch (NaN if no finite
+    one). elite_rewards: the elites' R, best first (empty for PPO). c, s: F1 and
+    silhouette of the batch's best plan. best_so_far: best R of this and every earlier
+    iteration. n_failed: failed episodes in the batch (all plans, fit and eval).
+    seconds: wall time of the iteration, of which sim_seconds simulating and
+    score_seconds scoring.
+    """
+
+    iteration: int
+    best_reward: float
+    mean_reward: float
+    elite_rewards: tuple[float, ...]
+    c: float
+    s: float
+    best_so_far: float
+    n_failed: int
+    seconds: float
+    sim_seconds: float = math.nan
+    score_seconds: float = math.nan
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON data; :meth:`from_dict` inverts it exactly."""
+        data: dict[str, Any] = {}
+        for name in ITERATION_COLUMNS:
+            value = getattr(self, name)
+            if name == "elite_rewards":
+                data[name] = [encode_float(r) for r in value]
+            elif name in ("iteration", "n_failed"):
+                data[name] = int(value)
+            else:
+                data[name] = encode_float(value)
+        return data
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> IterationRow:
+        values: dict[str, Any] = {
+            name: float(data[name]) for name in ITERATION_COLUMNS if name != "elite_rewards"
+        }
+        values["iteration"] = int(data["iteration"])
+        values["n_failed"] = int(data["n_failed"])
+        values["elite_rewards"] = tuple(float(r) for r in data["elite_rewards"])
+        return cls(**values)
+
+    def csv_values(self) -> list[str]:
+        """The row as CSV fields (floats in full precision)."""
+        out = []
+        for name in ITERATION_COLUMNS:
+            value = getattr(self, name)
+            if name == "elite_rewards":
+                out.append(";".join(repr(float(r)) for r in value))
+            else:
+                out.append(str(value) if isinstance(value, int) else repr(float(value)))
+        return out
+
+
+@dataclass(frozen=True)
+class SearchProblem:
+    """One cell and seed as a planner sees it.
+
+    objective: :class:`cc_drake.experiment.objective.PlanObjective`, plans (P, 6, 9)
+    -> (rewards (P,), info {"c", "s", "n_failed"}). engine: the
+    :class:`cc_drake.rollout.RolloutEngine` behind it, fit objects then eval objects
+    (for knot-by-knot planners: ``begin``/``step_knot``/``episodes``, then
+    ``objective.score_rollout``). scorer: the :class:`cc_drake.scoring.Scorer`. fit,
+    eval: :class:`cc_drake.scenarios.LabelledObjects`. seed: the planner's own seed.
+    cell: the scenario name, e.g. "rq1/mass".
+    """
+
+    objective: Any
+    engine: Any
+    scorer: Any
+    fit: Any
+    eval: Any
+    seed: int
+    cell: str = ""
+
+
+@dataclass(frozen=True)
+class SearchOutcome:
+    """What a search found.
+
+    best_plan: (6, 9) in [-1, 1], the best plan of the whole search. best_reward: its R
+    on the eval set; best_info: its {"c", "s", "n_failed"}; best_iteration: where it was
+    found. rows: every iteration's :class:`IterationRow`.
+    """
+
+    best_plan: np.ndarray
+    best_reward: float
+    best_info: dict[str, float]
+    best_iteration: int
+    rows: list[IterationRow] = field(default_factory=list)
+
+
+@runtime_checkable
+class Planner(Protocol):
+    """A search over plans that the experiment runner can drive (see the module doc)."""
+
+    name: str
+    n_iterations: int
+
+    def check_state(self, state: Mapping[str, Any], *, seed: int) -> None:
+        """Raise ValueError if ``state`` (from ``checkpoint.load()``) can not be resumed
+        by this planner with this seed. Called for every checkpoint before any
+        simulation."""
+
+    def search(
+        self,
+        problem: SearchProblem,
+        *,
+        checkpoint: Any,
+        callback: Callable[[IterationRow], None] | None = None,
+    ) -> SearchOutcome:
+        """Search, resuming from ``checkpoint.load()`` if it holds a state."""
+
+
+def make_planner(config) -> Planner:
+    """The planner of an :class:`~cc_drake.experiment.config.ExperimentConfig`.
+
+    Raises ValueError for "ppo" while ``cc_drake.planners.ppo`` (or its dependencies,
+    torch and stable-baselines3) are missing or it has no ``experiment_planner``.
+    """
+    if config.planner == "cem":
+        from cc_drake.experiment.cem_planner import CEMPlanner
+
+        return CEMPlanner(config.search)
+    if config.planner != "ppo":
+        raise ValueError(f"planner {config.planner!r} is unknown; choose one of cem, ppo")
+    try:
+        module = importlib.import_module("cc_drake.planners.ppo")
+    except ModuleNotFoundError as error:
+        if error.name == "cc_drake.planners.ppo":
+            raise ValueError(
+                "planner 'ppo' is not available yet: cc_drake.planners.ppo does not exist "
+                "in this installation; use --planner cem"
+            ) from None
+        raise ValueError(
+            f"planner 'ppo' needs the module {error.name!r}: install the RL extras "
+            "(pip install 'cc-drake[rl]', torch CPU build first)"
+        ) from None
+    factory = getattr(module, "experiment_planner", None)
+    if factory is None:
+        raise ValueError(
+            "planner 'ppo' is not available yet: cc_drake.planners.ppo has no "
+            "experiment_planner(config) for the experiment runner; use --planner cem"
+        )
+    planner = factory(config)
+    if not isinstance(planner, Planner):
+        raise ValueError(f"cc_drake.planners.ppo.experiment_planner returned {planner!r}, "
+                         "which is not a cc_drake.experiment.Planner")
+    return planner

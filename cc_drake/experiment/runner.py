@@ -1,0 +1,310 @@
+"""The experiment runner: every cell (scenario) x seed, searched, tested and summarised.
+
+For each cell and seed (:class:`WorkItem`):
+
+1. draw the fit, eval and test objects (seeded, :func:`~cc_drake.experiment.config.derived_seeds`);
+2. build one :class:`~cc_drake.rollout.RolloutEngine` over fit + eval objects and let the
+   planner search with it (the engine is reused for every iteration), checkpointing
+   after every iteration;
+3. re-run the best plan on the fit objects (same engine) and, with a second engine built
+   only now, on the test objects; fit q_M on the fit trajectories and score the test
+   set: ``scorer.score(fit, fit_labels, test, test_labels)``;
+4. write the seed's files, then the folder's results, summary and table.
+
+Everything is validated before anything is simulated: the config, the backend and
+worker count, the planner, the output folder (created, then a probe file written), a
+folder holding another config, and every existing checkpoint. A finished seed (its
+``test_scores.json`` exists) is skipped; an unfinished one resumes from its checkpoint.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import os
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from cc_drake.experiment.checkpoint import CheckpointStore
+from cc_drake.experiment.config import ExperimentConfig, config_differences, derived_seeds
+from cc_drake.experiment.files import (
+    read_json,
+    write_json_atomic,
+    write_npy_atomic,
+    write_text_atomic,
+)
+from cc_drake.experiment.paper import cell_metadata
+from cc_drake.experiment.protocol import IterationRow, Planner, make_planner
+from cc_drake.experiment.results import cell_folder_name, software_versions, write_results
+
+__all__ = ["ExperimentReport", "WorkItem", "run_experiment", "work_items"]
+
+BACKENDS = ("serial", "threads", "processes")
+TEST_SCORE_KEYS = ("rq", "cell", "factor", "planner", "seed", "c", "s", "r",
+                   "best_search_reward", "seconds")
+
+
+@dataclass(frozen=True)
+class WorkItem:
+    """One cell and seed: its scenario, seeds and folder ``DIR/cells/<cell>/seed_<k>``."""
+
+    scenario: Any
+    seed: int
+    objects_seed: int
+    planner_seed: int
+    directory: Path
+
+    @property
+    def cell(self) -> str:
+        return self.scenario.name
+
+    def identity(self, planner: str) -> dict[str, Any]:
+        return {"cell": self.cell, "seed": self.seed, "planner": planner,
+                "objects_seed": self.objects_seed, "planner_seed": self.planner_seed}
+
+
+@dataclass(frozen=True)
+class ExperimentReport:
+    """A finished run: its folder, one results row per cell x seed, and table.md's text."""
+
+    out: Path
+    rows: list[dict[str, Any]]
+    table: str
+
+
+def run_experiment(
+    *,
+    config: ExperimentConfig,
+    out: str | os.PathLike,
+    backend: str = "threads",
+    workers: int | None = None,
+    quiet: bool = False,
+) -> ExperimentReport:
+    """Run (or resume) an experiment into the folder ``out``.
+
+    backend, workers: how the rollout engine runs (results do not depend on them);
+    workers defaults to 2 (1 for "serial"). quiet: no progress bars or messages.
+    Raises ValueError / PermissionError before any simulation on bad input.
+    """
+    workers = _check_execution(backend, workers)
+    planner = make_planner(config)
+    out = _prepare_folder(Path(out), config)
+    items = work_items(config, out)
+    for item in items:
+        _check_existing(item, planner)
+    write_text_atomic(out / "config.yaml", yaml.safe_dump(config.to_dict(), sort_keys=False))
+    _write_versions(out)
+    rows, table = [], ""
+    for item in items:
+        row = _finished_row(item)
+        if row is None:
+            row = _run_item(item, config=config, planner=planner, backend=backend,
+                            workers=workers, quiet=quiet)
+        elif not quiet:
+            print(f"{item.cell} seed {item.seed}: already done (F1 {row['c']:.2f}, "
+                  f"S {row['s']:.3f})", file=sys.stderr)
+        rows.append(row)
+        table = write_results(out, rows, rq=config.rq)
+    return ExperimentReport(out=out, rows=rows, table=table)
+
+
+def work_items(config: ExperimentConfig, out: Path) -> list[WorkItem]:
+    """The cells x seeds of ``config``, cells in the paper's order, then seeds."""
+    items = []
+    for scenario in config.scenarios():
+        for seed in config.experiment_seeds:
+            objects_seed, planner_seed = derived_seeds(seed, scenario.name)
+            directory = out / "cells" / cell_folder_name(scenario.name) / f"seed_{seed}"
+            items.append(WorkItem(scenario, seed, objects_seed, planner_seed, directory))
+    return items
+
+
+def _check_execution(backend: str, workers: int | None) -> int:
+    if backend not in BACKENDS:
+        raise ValueError(f"backend {backend!r} is unknown; choose one of {', '.join(BACKENDS)}")
+    if workers is None:
+        return 1 if backend == "serial" else 2
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise ValueError(f"workers {workers!r} is invalid: must be an integer >= 1")
+    if backend == "serial" and workers != 1:
+        raise ValueError(f"workers {workers} is invalid for the serial backend: must be 1")
+    return workers
+
+
+def _prepare_folder(out: Path, config: ExperimentConfig) -> Path:
+    """Create ``out``, prove it writable, refuse a folder of another config."""
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        probe = out / f".write_probe.{os.getpid()}"
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError as error:
+        raise PermissionError(f"output folder {out} is not writable: {error}") from None
+    saved = out / "config.yaml"
+    if saved.exists():
+        try:
+            old = yaml.safe_load(saved.read_text(encoding="utf-8"))
+        except yaml.YAMLError as error:
+            raise ValueError(f"{saved} is corrupt: {error}") from None
+        if not isinstance(old, dict):
+            raise ValueError(f"{saved} is corrupt: not a mapping")
+        differences = config_differences(old, config.to_dict())
+        if differences:
+            raise ValueError(
+                f"{out} holds a run with a different config ({'; '.join(differences)}); "
+                "rerun with the same options to resume it, or choose another --out"
+            )
+    elif (out / "cells").exists():
+        raise ValueError(f"{out} has a cells/ folder but no config.yaml: not a results "
+                         "folder of this program; choose another --out")
+    return out.resolve()
+
+
+def _check_existing(item: WorkItem, planner: Planner) -> None:
+    """ValueError naming the file for a corrupt test_scores.json or checkpoint."""
+    if (item.directory / "test_scores.json").exists():
+        _finished_row(item)
+        return
+    store = CheckpointStore(item.directory, identity=item.identity(planner.name))
+    state = store.load()
+    if state is not None:
+        try:
+            planner.check_state(state, seed=item.planner_seed)
+        except ValueError as error:
+            raise store.fail(str(error)) from None
+
+
+def _finished_row(item: WorkItem) -> dict[str, Any] | None:
+    """The results row of a finished seed (from test_scores.json), or None."""
+    path = item.directory / "test_scores.json"
+    if not path.exists():
+        return None
+    scores = read_json(path, what="test scores")
+    missing = [key for key in TEST_SCORE_KEYS if not isinstance(scores, dict) or key not in scores]
+    if missing or scores["cell"] != item.cell or scores["seed"] != item.seed:
+        raise ValueError(f"test scores {path} are corrupt (missing {missing} or another "
+                         "cell/seed); delete the file to redo that seed")
+    return {key: scores[key] for key in TEST_SCORE_KEYS}
+
+
+def _write_versions(out: Path) -> None:
+    """versions.json of the first session; later sessions with other versions are
+    appended under "resumed_with"."""
+    path, current = out / "versions.json", software_versions()
+    if not path.exists():
+        write_json_atomic(path, current)
+        return
+    recorded = read_json(path, what="versions")
+    first = {k: v for k, v in recorded.items() if k != "resumed_with"}
+    if first != current and current not in recorded.get("resumed_with", []):
+        recorded.setdefault("resumed_with", []).append(current)
+        write_json_atomic(path, recorded)
+
+
+def _progress(item: WorkItem, planner: Planner, store: CheckpointStore, quiet: bool):
+    """A tqdm bar over the iterations (starting at the resumed one) and its callback."""
+    from tqdm import tqdm
+
+    bar = tqdm(total=planner.n_iterations, initial=len(store.rows), disable=quiet,
+               desc=f"{item.cell} seed {item.seed}", unit="it", file=sys.stderr,
+               dynamic_ncols=True)
+
+    def callback(row: IterationRow) -> None:
+        bar.update(1)
+        bar.set_postfix(best=f"{row.best_so_far:.3f}", this=f"{row.best_reward:.3f}",
+                        c=f"{row.c:.2f}", s=f"{row.s:.3f}")
+
+    if store.rows:
+        bar.set_postfix(best=f"{store.rows[-1].best_so_far:.3f}")
+    return bar, callback
+
+
+def _run_item(item: WorkItem, *, config: ExperimentConfig, planner: Planner, backend: str,
+              workers: int, quiet: bool) -> dict[str, Any]:
+    """Search one cell and seed, then score its best plan on the test set."""
+    from cc_drake.experiment.objective import PlanObjective
+    from cc_drake.experiment.protocol import SearchProblem
+    from cc_drake.rollout import RolloutEngine
+    from cc_drake.scenarios import sample_object_sets
+
+    item.directory.mkdir(parents=True, exist_ok=True)
+    for stale in item.directory.glob(".*.tmp"):  # left by a run killed mid-write
+        stale.unlink()
+    scenario = _seeded_scenario(item, config)
+    write_text_atomic(item.directory / "scenario.yaml", _scenario_yaml(scenario))
+    sets = sample_object_sets(scenario)
+    store = CheckpointStore(item.directory, identity=item.identity(planner.name))
+    if store.load() is not None:
+        store.write_csv()  # in case a kill fell between the checkpoint and the CSV
+    scorer = config.make_scorer()
+    start = time.perf_counter()
+    with RolloutEngine(sets.fit.factors + sets.eval.factors, backend=backend,
+                       workers=workers) as engine:
+        build_seconds = time.perf_counter() - start
+        objective = PlanObjective(engine=engine, scorer=scorer, fit_labels=sets.fit.labels,
+                                  eval_labels=sets.eval.labels)
+        problem = SearchProblem(objective=objective, engine=engine, scorer=scorer,
+                                fit=sets.fit, eval=sets.eval, seed=item.planner_seed,
+                                cell=item.cell)
+        bar, callback = _progress(item, planner, store, quiet)
+        with bar:
+            outcome = planner.search(problem, checkpoint=store, callback=callback)
+        best_plan = np.asarray(outcome.best_plan, dtype=float)
+        write_npy_atomic(item.directory / "best_plan.npy", best_plan)
+        test_start = time.perf_counter()
+        fit_rollout = engine.run(best_plan)[0].subset(objective.fit_indices)
+    timing = {"build_seconds": build_seconds, "search_seconds": sum(r.seconds for r in store.rows),
+              "sim_seconds": objective.sim_seconds, "score_seconds": objective.score_seconds}
+    return _test(item, config=config, planner=planner, sets=sets, scorer=scorer,
+                 best_plan=best_plan, fit_rollout=fit_rollout, outcome=outcome,
+                 timing=timing, test_start=test_start, engine_options=(backend, workers))
+
+
+def _test(item: WorkItem, *, config, planner, sets, scorer, best_plan, fit_rollout, outcome,
+          timing, test_start, engine_options) -> dict[str, Any]:
+    """Score the best plan on the test set; write the seed's files; the results row."""
+    from cc_drake.rollout import RolloutEngine
+
+    backend, workers = engine_options
+    with RolloutEngine(sets.test.factors, backend=backend, workers=workers) as engine:
+        test_rollout = engine.run(best_plan)[0]
+    score = scorer.score(fit_rollout.trajectories, sets.fit.labels,
+                         test_rollout.trajectories, sets.test.labels)
+    timing["test_seconds"] = time.perf_counter() - test_start
+    write_npy_atomic(item.directory / "test_trajectories.npy", test_rollout.trajectories)
+    write_npy_atomic(item.directory / "test_labels.npy", np.asarray(sets.test.labels))
+    seconds = timing["build_seconds"] + timing["search_seconds"] + timing["test_seconds"]
+    scores = {
+        "rq": config.rq, "cell": item.cell, "factor": cell_metadata(item.cell)["factor"],
+        "planner": planner.name, "seed": item.seed, "c": score.c, "s": score.s, "r": score.r,
+        "degenerate": score.degenerate,
+        "n_failed": fit_rollout.num_failed + test_rollout.num_failed,
+        "best_search_reward": outcome.best_reward, "best_search_info": outcome.best_info,
+        "best_iteration": outcome.best_iteration, "seconds": seconds, "timing": timing,
+        "objects_seed": item.objects_seed, "planner_seed": item.planner_seed,
+        "test_failures": [f for f in test_rollout.failures if f is not None],
+    }
+    write_json_atomic(item.directory / "test_scores.json", scores)
+    return {key: scores[key] for key in TEST_SCORE_KEYS}
+
+
+def _seeded_scenario(item: WorkItem, config: ExperimentConfig):
+    """The cell's scenario with this seed's objects seed and counts, so that
+    ``sample_object_sets(load_scenario("scenario.yaml"))`` redraws exactly its objects."""
+    from cc_drake.scenarios import ObjectCounts
+
+    counts = ObjectCounts(fit=list(config.objects.fit), eval=list(config.objects.eval),
+                          test=list(config.objects.test))
+    return dataclasses.replace(item.scenario, seed=item.objects_seed, objects=counts)
+
+
+def _scenario_yaml(scenario) -> str:
+    from cc_drake.scenarios import scenario_to_yaml
+
+    return scenario_to_yaml(scenario)
+

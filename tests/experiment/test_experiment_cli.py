@@ -1,0 +1,201 @@
+"""`cc-drake experiment` end to end with real Drake simulations on a tiny budget.
+
+One tiny RQ1 run (mass: 2 iterations x 2 plans, 2 + 2 objects per set, one seed) is made
+once per module and checked file by file; a second run of the same command is killed
+with SIGKILL after its first iteration and resumed, and must end with the same result.
+"""
+
+import csv
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+import yaml
+
+from cc_drake import rollout
+from cc_drake.cli import main
+from cc_drake.experiment import ITERATION_COLUMNS, resolve_config
+from cc_drake.experiment.results import RESULT_COLUMNS, SUMMARY_COLUMNS
+from cc_drake.scenarios import load_scenario, sample_object_sets
+
+TINY = ["experiment", "rq1", "--factor", "mass", "--iterations", "2", "--plans", "2",
+        "--objects", "2", "--seeds", "1", "--quiet"]
+SEED_DIR = ("cells", "rq1_mass", "seed_0")
+TIMING = {"seconds", "sim_seconds", "score_seconds"}
+
+
+@pytest.fixture(scope="module")
+def tiny_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("tiny") / "run"
+    assert main([*TINY, "--out", str(out)]) == 0
+    return out
+
+
+@pytest.fixture
+def no_simulation(monkeypatch):
+    """Any attempt to build a rollout engine fails the test."""
+
+    def refuse(*args, **kwargs):
+        raise AssertionError("a rollout engine was built")
+
+    monkeypatch.setattr(rollout, "RolloutEngine", refuse)
+
+
+def read_csv(path):
+    with open(path, newline="") as stream:
+        return list(csv.DictReader(stream))
+
+
+def test_tiny_rq1_run_writes_every_file(tiny_run):
+    config = yaml.safe_load((tiny_run / "config.yaml").read_text())
+    assert config == resolve_config(rq="rq1", factor="mass", n_iterations=2, n_plans=2,
+                                    objects=2, seeds=1).to_dict()
+    versions = json.loads((tiny_run / "versions.json").read_text())
+    assert {"cc_drake", "drake", "numpy", "python"} <= set(versions)
+    seed_dir = tiny_run.joinpath(*SEED_DIR)
+    rows = read_csv(seed_dir / "iterations.csv")
+    assert list(rows[0]) == list(ITERATION_COLUMNS) and len(rows) == 2
+    assert [int(r["iteration"]) for r in rows] == [0, 1]
+    assert all(len(r["elite_rewards"].split(";")) == 2 for r in rows)
+    best_so_far = max(float(r["best_reward"]) for r in rows)
+    assert float(rows[-1]["best_so_far"]) == best_so_far
+    checkpoint = json.loads((seed_dir / "checkpoint.json").read_text())
+    assert checkpoint["state"]["cem"]["iteration"] == 2 and len(checkpoint["rows"]) == 2
+    plan = np.load(seed_dir / "best_plan.npy")
+    assert plan.shape == (6, 9) and np.all(np.abs(plan) <= 1.0)
+    assert plan.tolist() == checkpoint["state"]["cem"]["best_plan"]
+    trajectories, labels = (np.load(seed_dir / f"test_{n}.npy") for n in ("trajectories", "labels"))
+    assert trajectories.shape == (4, 198, 3) and labels.tolist() == [0, 0, 1, 1]
+    assert np.all(np.isfinite(trajectories))
+    scores = json.loads((seed_dir / "test_scores.json").read_text())
+    assert {"c", "s", "r", "degenerate", "n_failed", "seed"} <= set(scores)
+    assert scores["r"] == pytest.approx(scores["c"] + 0.1 * scores["s"])
+    assert scores["best_search_reward"] == best_so_far
+    scenario = load_scenario(str(seed_dir / "scenario.yaml"))
+    assert scenario.name == "rq1/mass"
+    assert sample_object_sets(scenario).test.labels.tolist() == labels.tolist()
+    (result,) = json.loads((tiny_run / "results.json").read_text())
+    assert {k: result[k] for k in ("rq", "cell", "factor", "planner", "seed")} == {
+        "rq": "rq1", "cell": "rq1/mass", "factor": "mass", "planner": "cem", "seed": 0}
+    assert (result["c"], result["s"]) == (scores["c"], scores["s"])
+    (csv_row,) = read_csv(tiny_run / "results.csv")
+    assert list(csv_row) == list(RESULT_COLUMNS) and float(csv_row["s"]) == scores["s"]
+    (summary,) = read_csv(tiny_run / "summary.csv")
+    assert list(summary) == list(SUMMARY_COLUMNS)
+    assert (summary["paper_f1"], summary["paper_clust"]) == ("1.0", "0.909")
+    table = (tiny_run / "table.md").read_text()
+    assert "Table 2" in table and "| mass |" in table
+    assert "(paper 1.00)" in table and "(paper 0.909)" in table
+    assert f"{scores['c']:.2f} ± 0.00 (paper 1.00)" in table
+
+
+def test_rerun_of_a_finished_run_simulates_nothing(tiny_run, no_simulation):
+    scores = tiny_run.joinpath(*SEED_DIR, "test_scores.json")
+    before = scores.stat().st_mtime_ns
+    assert main([*TINY, "--out", str(tiny_run)]) == 0
+    assert scores.stat().st_mtime_ns == before
+
+
+def test_a_different_config_in_the_same_folder_is_refused(tiny_run, no_simulation, capsys):
+    assert main([*TINY, "--out", str(tiny_run), "--iterations", "3"]) == 2
+    error = capsys.readouterr().err
+    assert "different config" in error and "search.n_iterations: 2 (folder) vs 3 (now)" in error
+
+
+def test_a_killed_run_resumes_to_the_uninterrupted_result(tiny_run, tmp_path):
+    out = tmp_path / "killed"
+    command = [sys.executable, "-m", "cc_drake", *TINY, "--out", str(out)]
+    process = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    checkpoint = out.joinpath(*SEED_DIR, "checkpoint.json")
+    deadline = time.monotonic() + 120
+    while not checkpoint.exists() and process.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.01)
+    process.send_signal(signal.SIGKILL)
+    process.wait()
+    assert process.returncode == -signal.SIGKILL, "the run ended before it could be killed"
+    assert len(json.loads(checkpoint.read_text())["rows"]) == 1
+    assert not out.joinpath(*SEED_DIR, "test_scores.json").exists()
+
+    assert main([*TINY, "--out", str(out)]) == 0
+    ours, reference = out.joinpath(*SEED_DIR), tiny_run.joinpath(*SEED_DIR)
+    for name in ("best_plan.npy", "test_trajectories.npy", "test_labels.npy"):
+        assert (ours / name).read_bytes() == (reference / name).read_bytes(), name
+    keep = [c for c in ITERATION_COLUMNS if c not in TIMING]
+    assert [[r[c] for c in keep] for r in read_csv(ours / "iterations.csv")] == [
+        [r[c] for c in keep] for r in read_csv(reference / "iterations.csv")]
+    scores, expected = (json.loads((d / "test_scores.json").read_text()) for d in (ours, reference))
+    for key in ("c", "s", "r", "best_search_reward", "best_iteration", "n_failed"):
+        assert scores[key] == expected[key], key
+    state, expected_state = (json.loads((d / "checkpoint.json").read_text())["state"]
+                             for d in (ours, reference))
+    assert state == expected_state
+
+
+@pytest.mark.parametrize(
+    ("options", "message"),
+    [
+        (["--factor", "colour"], "unknown factor 'colour'"),
+        (["--profile", "huge"], "profile 'huge' is unknown"),
+        (["--planner", "random"], "planner 'random' is unknown"),
+        (["--workers", "0"], "workers 0 is invalid"),
+        (["--backend", "gpu"], "backend 'gpu' is unknown"),
+    ],
+)
+def test_bad_options_are_clear_errors(options, message, tmp_path, no_simulation, capsys):
+    assert main([*TINY, "--out", str(tmp_path / "out"), *options]) == 2
+    assert message in capsys.readouterr().err
+
+
+def test_an_unknown_research_question_is_a_clear_error(tmp_path, no_simulation, capsys):
+    assert main(["experiment", "rq7", "--out", str(tmp_path / "out")]) == 2
+    assert "rq 'rq7' is unknown" in capsys.readouterr().err
+
+
+def test_an_unwritable_output_folder_is_a_clear_error(tmp_path, no_simulation, capsys):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")  # root can write anywhere: use a path under a file instead
+    assert main([*TINY, "--out", str(blocker / "results")]) == 2
+    assert f"output folder {blocker / 'results'} is not writable" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(
+    ("name", "content", "message"),
+    [
+        ("checkpoint.json", "{not json", "checkpoint {path} is corrupt"),
+        ("checkpoint.json", '{"format": "cc-drake-experiment-checkpoint/1"}',
+         "checkpoint {path} is unusable"),
+        ("test_scores.json", "[1, 2", "test scores {path} is corrupt"),
+    ],
+)
+def test_a_corrupt_file_is_a_clear_error_naming_it(
+    name, content, message, tiny_run, tmp_path, no_simulation, capsys
+):
+    out = tmp_path / "copy"
+    shutil.copytree(tiny_run, out)
+    seed_dir = out.joinpath(*SEED_DIR)
+    if name == "checkpoint.json":
+        os.remove(seed_dir / "test_scores.json")  # unfinished: it would resume from it
+    (seed_dir / name).write_text(content)
+    assert main([*TINY, "--out", str(out)]) == 2
+    error = capsys.readouterr().err
+    assert message.format(path=out.resolve().joinpath(*SEED_DIR, name)) in error
+
+
+def test_a_corrupt_cem_state_is_a_clear_error(tiny_run, tmp_path, no_simulation, capsys):
+    out = tmp_path / "copy"
+    shutil.copytree(tiny_run, out)
+    seed_dir = out.joinpath(*SEED_DIR)
+    os.remove(seed_dir / "test_scores.json")
+    checkpoint = json.loads((seed_dir / "checkpoint.json").read_text())
+    checkpoint["state"]["cem"]["distribution"]["mean"] = [[0.0]]
+    (seed_dir / "checkpoint.json").write_text(json.dumps(checkpoint))
+    assert main([*TINY, "--out", str(out)]) == 2
+    error = capsys.readouterr().err
+    assert f"checkpoint {seed_dir.resolve() / 'checkpoint.json'} is unusable" in error
+    assert "mean has shape (1, 1)" in error

@@ -1,0 +1,251 @@
+"""Unit tests of the experiment package without Drake simulations (fast)."""
+
+import csv
+import json
+import math
+import sys
+import types
+
+import numpy as np
+import pytest
+import yaml
+
+from cc_drake.experiment import (
+    PROFILES,
+    CEMPlanner,
+    CheckpointStore,
+    ExperimentConfig,
+    IterationRow,
+    PlanObjective,
+    SearchProblem,
+    derived_seeds,
+    make_planner,
+    resolve_config,
+)
+from cc_drake.experiment.files import read_json, write_json_atomic
+from cc_drake.experiment.paper import paper_values
+from cc_drake.experiment.results import render_table, summarize
+from cc_drake.scoring import Scorer
+
+
+def test_paper_profile_is_spec_section_7():
+    config = resolve_config(rq="rq1", profile="paper")
+    assert (config.search.n_plans, config.search.n_iterations) == (5, 100)
+    assert config.search.elite_fraction == 0.4
+    assert config.objects.fit == config.objects.eval == config.objects.test == (10, 10)
+    assert config.ppo.n_iterations == 500  # the same simulation budget as CEM
+    assert config.scorer.silhouette_weight == 0.1
+
+
+def test_profiles_and_overrides():
+    assert set(PROFILES) == {"quick", "default", "paper"}
+    quick = resolve_config(rq="rq1", profile="quick", factor="mass")
+    assert (quick.search.n_plans, quick.search.n_iterations, quick.objects.fit) == (4, 4, (5, 5))
+    tiny = resolve_config(rq="rq1", n_iterations=2, n_plans=2, objects=2, seeds=4, seed=3)
+    assert (tiny.search.n_plans, tiny.search.n_iterations, tiny.objects.test) == (2, 2, (2, 2))
+    assert tiny.experiment_seeds == [3, 4, 5, 6]
+
+
+def test_config_round_trips_through_yaml():
+    config = resolve_config(rq="rq4", factor="size", profile="quick", seeds=2)
+    data = yaml.safe_load(yaml.safe_dump(config.to_dict()))
+    assert data == config.to_dict()
+    assert ExperimentConfig.from_dict(data) == config
+
+
+@pytest.mark.parametrize(
+    ("kwargs", "message"),
+    [
+        ({"rq": "rq9"}, "rq 'rq9' is unknown"),
+        ({"rq": "rq1", "factor": "colour"}, "unknown factor 'colour'"),
+        ({"rq": "rq5", "factor": "mass"}, "rq5: factor is invalid"),
+        ({"rq": "rq1", "profile": "huge"}, "profile 'huge' is unknown"),
+        ({"rq": "rq1", "planner": "random"}, "planner 'random' is unknown"),
+        ({"rq": "rq1", "seeds": 0}, "seeds 0 is invalid"),
+        ({"rq": "rq1", "n_plans": 1}, "n_plans must be >= 2"),
+        ({"rq": "rq1", "objects": 1}, "at least 3 objects"),
+    ],
+)
+def test_bad_configs_are_clear_errors(kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        resolve_config(**kwargs)
+
+
+def test_scorer_settings_cover_every_scorer_argument():
+    import dataclasses
+    import inspect
+
+    from cc_drake.experiment import ScorerSettings
+
+    arguments = inspect.signature(Scorer.__init__).parameters
+    assert {f.name for f in dataclasses.fields(ScorerSettings)} == set(arguments) - {"self"}
+    for field in dataclasses.fields(ScorerSettings):  # the config's defaults are the scorer's
+        assert field.default == arguments[field.name].default, field.name
+
+
+def test_derived_seeds_are_independent_per_cell_and_seed():
+    seeds = {derived_seeds(k, cell) for k in range(3) for cell in ("rq1/mass", "rq1/size")}
+    assert len(seeds) == 6
+    objects, planner = derived_seeds(0, "rq1/mass")
+    assert objects != planner and derived_seeds(0, "rq1/mass") == (objects, planner)
+
+
+def test_paper_values_of_every_table():
+    assert paper_values("rq1/lateral_friction", "ppo") == (1.0, 0.889)
+    assert paper_values("rq2/gravity/R/6", "cem") == (1.0, 0.998)
+    assert paper_values("rq3/spinning_friction/4", "cem") == (0.95, 0.6)
+    assert paper_values("rq4/mass/size", "ppo") == (0.95, 0.608)
+    assert paper_values("rq4/mass/gravity", "cem") == (None, None)  # not run by the paper
+    assert paper_values("rq5/C6", "cem") == (0.95, 0.927)
+
+
+def _rows(cells, planner="cem"):
+    return [
+        {"rq": cell.split("/")[0], "cell": cell, "factor": cell.split("/")[1], "planner": planner,
+         "seed": seed, "c": 1.0 - 0.1 * seed, "s": 0.8, "r": 1.08 - 0.1 * seed,
+         "best_search_reward": 1.0, "seconds": 1.0}
+        for cell in cells for seed in (0, 1)
+    ]
+
+
+def test_summary_is_mean_and_std_over_seeds():
+    (row,) = summarize(_rows(["rq1/mass"]))
+    assert row["n_seeds"] == 2 and row["f1_mean"] == pytest.approx(0.95)
+    assert row["f1_std"] == pytest.approx(0.05)  # ddof 0
+    assert (row["paper_f1"], row["paper_clust"]) == (1.0, 0.909)
+
+
+def test_tables_carry_the_papers_values():
+    rq1 = render_table("rq1", summarize(_rows(["rq1/mass", "rq1/size"])))
+    assert "| mass | 0.95 ± 0.05 (paper 1.00) | 0.800 ± 0.000 (paper 0.909) |" in rq1
+    assert "Table 2" in rq1 and "(paper 0.879)" in rq1
+    rq2 = render_table("rq2", summarize(_rows(["rq2/mass/L/6", "rq2/mass/L/3"])))
+    assert "mass (L, 6)" in rq2 and "(paper 0.910)" in rq2 and "(paper —)" in rq2
+    rq4 = render_table("rq4", summarize(_rows(["rq4/size/mass", "rq4/size/gravity"])))
+    assert "## CEM F1" in rq4 and "| size | " in rq4 and "(paper 0.788)" in rq4
+    rq5 = render_table("rq5", [dict(r, factor="") for r in summarize(_rows(["rq5/C2"]))])
+    assert "C2 (G->L: L)" in rq5 and "(paper 0.626)" in rq5
+
+
+def test_iteration_row_round_trips_exactly():
+    row = IterationRow(iteration=3, best_reward=1.0 / 3.0, mean_reward=math.nan,
+                       elite_rewards=(0.1, 0.2), c=1.0, s=-1.0, best_so_far=2.0 / 3.0,
+                       n_failed=2, seconds=0.5)
+    again = IterationRow.from_dict(json.loads(json.dumps(row.to_dict())))
+    assert again.best_reward == row.best_reward and math.isnan(again.mean_reward)
+    assert again.elite_rewards == row.elite_rewards and again.n_failed == 2
+
+
+class FakeEngine:
+    """A stand-in for RolloutEngine over N objects: straight cube paths along x, objects
+    with i % 4 < 2 slow (10 mm), the others fast (100 mm), so groups 0, 0, 1, 1 of each
+    block of four separate; object ``fail`` fails (all-NaN trajectory) in every episode."""
+
+    def __init__(self, n, fail=None):
+        self.n, self.fail, self.calls = n, fail, []
+
+    def __len__(self):
+        return self.n
+
+    def run(self, plans):
+        plans = np.asarray(plans).reshape(-1, 6, 9)
+        self.calls.append(len(plans))
+        t = np.linspace(0.0, 1.0, 198)[None, :, None]
+        out = []
+        for plan in plans:
+            speed = np.array([0.01 if i % 4 < 2 else 0.1 for i in range(self.n)])
+            x = t * (speed * (1.0 + abs(plan.mean())))[:, None, None] * np.ones(3)
+            x = x + 1e-4 * np.arange(self.n)[:, None, None]
+            failures = tuple("fell" if i == self.fail else None for i in range(self.n))
+            x[[i for i, f in enumerate(failures) if f]] = np.nan
+            out.append(types.SimpleNamespace(trajectories=x, failures=failures,
+                                             num_failed=sum(f is not None for f in failures)))
+        return out
+
+
+def test_objective_runs_the_batch_in_one_call_and_splits_fit_from_eval():
+    labels = np.array([0, 0, 1, 1])  # objects 0-1 slow, 2-3 fast: fit 0..3, eval 4..7
+    engine = FakeEngine(8)
+    objective = PlanObjective(engine=engine, scorer=Scorer(), fit_labels=labels,
+                              eval_labels=labels)
+    rewards, info = objective(np.zeros((3, 6, 9)))
+    assert engine.calls == [3]
+    assert rewards.shape == (3,) and np.all(info["c"] == 1.0) and np.all(info["n_failed"] == 0)
+    assert np.allclose(rewards, info["c"] + 0.1 * info["s"])
+
+
+def test_objective_gives_a_failed_episode_the_worst_reward():
+    labels = np.array([0, 0, 1, 1])
+    objective = PlanObjective(engine=FakeEngine(8, fail=5), scorer=Scorer(),
+                              fit_labels=labels, eval_labels=labels)
+    rewards, info = objective(np.zeros((2, 6, 9)))
+    assert np.all(rewards == -0.1) and np.all(info["n_failed"] == 1)
+
+
+def _cem_search(directory, *, stop_after=None, n_iterations=6):
+    config = resolve_config(rq="rq1", n_iterations=n_iterations, n_plans=4)
+    planner = make_planner(config)
+    store = CheckpointStore(directory, identity={"cell": "synthetic", "seed": 0})
+    target = np.linspace(-0.5, 0.5, 54).reshape(6, 9)
+
+    def objective(plans):
+        rewards = -((plans - target) ** 2).sum(axis=(1, 2))
+        return rewards, {"c": rewards, "s": 0 * rewards, "n_failed": 0 * rewards}
+
+    objective.last_sim_seconds = objective.last_score_seconds = 0.0
+    problem = SearchProblem(objective=objective, engine=None, scorer=None, fit=None, eval=None,
+                            seed=7, cell="synthetic")
+
+    def callback(row):
+        if stop_after is not None and row.iteration + 1 == stop_after:
+            raise KeyboardInterrupt
+
+    return planner.search(problem, checkpoint=store, callback=callback)
+
+
+def test_cem_planner_resumes_to_the_uninterrupted_result(tmp_path):
+    reference = _cem_search(tmp_path / "a")
+    with pytest.raises(KeyboardInterrupt):
+        _cem_search(tmp_path / "b", stop_after=2)
+    assert len(read_json(tmp_path / "b" / "checkpoint.json", what="x")["rows"]) == 2
+    resumed = _cem_search(tmp_path / "b")
+    assert np.array_equal(resumed.best_plan, reference.best_plan)
+    assert resumed.best_reward == reference.best_reward
+    assert [r.best_reward for r in resumed.rows] == [r.best_reward for r in reference.rows]
+    with open(tmp_path / "b" / "iterations.csv", newline="") as stream:
+        assert [int(r["iteration"]) for r in csv.DictReader(stream)] == list(range(6))
+
+
+def test_cem_planner_refuses_a_state_of_another_config(tmp_path):
+    _cem_search(tmp_path, n_iterations=2)
+    with pytest.raises(ValueError, match="checkpoint .*checkpoint.json is unusable"):
+        _cem_search(tmp_path, n_iterations=3)
+
+
+def test_checkpoint_store_names_a_corrupt_file(tmp_path):
+    (tmp_path / "checkpoint.json").write_text("{not json")
+    with pytest.raises(ValueError, match="checkpoint .*checkpoint.json is corrupt"):
+        CheckpointStore(tmp_path, identity={}).load()
+    write_json_atomic(tmp_path / "checkpoint.json", {"format": "other"})
+    with pytest.raises(ValueError, match="is unusable: format 'other'"):
+        CheckpointStore(tmp_path, identity={}).load()
+    assert not list(tmp_path.glob(".*.tmp"))
+
+
+def test_cem_planner_satisfies_the_protocol():
+    from cc_drake.experiment import Planner
+
+    planner = make_planner(resolve_config(rq="rq1"))
+    assert isinstance(planner, CEMPlanner) and isinstance(planner, Planner)
+    assert planner.n_iterations == 20
+
+
+def test_ppo_without_its_module_is_a_clear_error(monkeypatch):
+    config = resolve_config(rq="rq1", planner="ppo")
+    monkeypatch.setitem(sys.modules, "cc_drake.planners.ppo", None)
+    with pytest.raises(ValueError, match="planner 'ppo' is not available yet"):
+        make_planner(config)
+    module = types.ModuleType("cc_drake.planners.ppo")
+    monkeypatch.setitem(sys.modules, "cc_drake.planners.ppo", module)
+    with pytest.raises(ValueError, match="has no experiment_planner"):
+        make_planner(config)
