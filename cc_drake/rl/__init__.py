@@ -1,0 +1,31 @@
+"""Reinforcement learning on Causal Curiosity: a gymnasium environment over a batch.
+
+- :class:`CausalCuriosityEnv`: one step = one knot, the same 9-D action for every object
+  of the batch, the shared reward R at the 6th knot (SPEC §7). Imports gymnasium, not torch.
+- :class:`ScorerReward`: the default reward, the scorer's R on (fit, evaluation) parts.
+- :func:`cube_features`, :func:`batch_observation`: the observation, for reuse.
+
+The PPO planner built on it is :class:`cc_drake.planners.ppo.PPOPlanner`;
+:mod:`cc_drake.rl.experiment_planner` plugs it into the experiment runner (it imports
+torch, so it is not imported here). See docs/ppo.md.
+"""
+
+from cc_drake.rl.env import (
+    FEATURES,
+    OBSERVATION_DIM,
+    STATISTICS,
+    CausalCuriosityEnv,
+    ScorerReward,
+    batch_observation,
+    cube_features,
+)
+
+__all__ = [
+    "FEATURES",
+    "OBSERVATION_DIM",
+    "STATISTICS",
+    "CausalCuriosityEnv",
+    "ScorerReward",
+    "batch_observation",
+    "cube_features",
+]
