@@ -13,7 +13,7 @@ Profiles (:data:`PROFILES`), the object counts per set being group 0 + group 1:
 profile    CEM plans x iterations  elites  objects per set  seeds  PPO episodes
 =========  =====================  =======  ==============  =====  ===========
 quick      4 x 4                  2        5 + 5            1      16
-default    5 x 20                 2        10 + 10          3      100
+default    5 x 10                 2        10 + 10          3      50
 paper      5 x 100 (SPEC §7)      2        10 + 10          5      500
 =========  =====================  =======  ==============  =====  ===========
 
@@ -196,7 +196,7 @@ class ExperimentConfig:
 
 PROFILES: dict[str, dict[str, Any]] = {
     "quick": {"n_plans": 4, "n_iterations": 4, "objects": 5, "seeds": 1},
-    "default": {"n_plans": 5, "n_iterations": 20, "objects": 10, "seeds": 3},
+    "default": {"n_plans": 5, "n_iterations": 10, "objects": 10, "seeds": 3},
     "paper": {"n_plans": 5, "n_iterations": 100, "objects": 10, "seeds": 5},
 }
 """Budget of each profile: CEM plans x iterations, objects per group in every set, seeds."""

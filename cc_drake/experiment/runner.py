@@ -110,7 +110,21 @@ def run_experiment(
                   f"S {row['s']:.3f})", file=sys.stderr)
         rows.append(row)
         table = write_results(out, rows, rq=config.rq)
+    _write_plots(out, quiet=quiet)
     return ExperimentReport(out=out, rows=rows, table=table)
+
+
+def _write_plots(out: Path, *, quiet: bool) -> None:
+    """The result plots of every cell into ``out/plots/<cell>/`` (matplotlib, Graphviz)."""
+    import warnings
+
+    from cc_drake.viz.plots import write_result_plots
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore" if quiet else "default")
+        paths = write_result_plots(out)
+    if not quiet:
+        print(f"plots: {len(paths)} files in {out / 'plots'}", file=sys.stderr)
 
 
 def work_items(config: ExperimentConfig, out: Path) -> list[WorkItem]:
@@ -278,6 +292,7 @@ def _test(item: WorkItem, *, config, planner, sets, scorer, best_plan, fit_rollo
     timing["test_seconds"] = time.perf_counter() - test_start
     write_npy_atomic(item.directory / "test_trajectories.npy", test_rollout.trajectories)
     write_npy_atomic(item.directory / "test_labels.npy", np.asarray(sets.test.labels))
+    write_npy_atomic(item.directory / "test_factors.npy", sets.test.values())
     seconds = timing["build_seconds"] + timing["search_seconds"] + timing["test_seconds"]
     scores = {
         "rq": config.rq, "cell": item.cell, "factor": cell_metadata(item.cell)["factor"],

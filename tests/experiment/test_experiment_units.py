@@ -237,7 +237,7 @@ def test_cem_planner_satisfies_the_protocol():
 
     planner = make_planner(resolve_config(rq="rq1"))
     assert isinstance(planner, CEMPlanner) and isinstance(planner, Planner)
-    assert planner.n_iterations == 20
+    assert planner.n_iterations == 10  # the default profile: 5 plans x 10 iterations
 
 
 def test_ppo_without_its_module_is_a_clear_error(monkeypatch):
