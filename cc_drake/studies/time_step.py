@@ -154,3 +154,44 @@ def format_time_step_study(study: dict) -> str:
             f"{row['silhouette_abs_change_mean']:.3f} | {100 * row['same_assignment_fraction']:.0f}% |"
         )
     return "\n".join(lines)
+
+
+def run_transfer_check(result_dir, *, steps=(0.001, 0.0005), workers: int = 2) -> list[dict]:
+    """Do the best plans found at the default step still separate at smaller steps?
+
+    For every cell and seed of a results folder: the seed's objects are drawn again from
+    its ``scenario.yaml``, the best plan is simulated on the fit and test objects at each
+    step, and the test set is scored as the runner does (q_M fitted on the fit set).
+
+    Returns:
+        One row per cell, seed and step: ``cell, seed, step_ms, c, s`` and the result
+        at the default step from ``test_scores.json`` (``c_default, s_default``).
+    """
+    import json
+    from pathlib import Path
+
+    from cc_drake.rollout import RolloutEngine
+    from cc_drake.scenarios import read_scenario, sample_object_sets
+    from cc_drake.scoring import Scorer
+
+    rows = []
+    for seed_dir in sorted(Path(result_dir).glob("cells/*/seed_*")):
+        if not (seed_dir / "best_plan.npy").is_file():
+            continue
+        scenario = read_scenario(seed_dir / "scenario.yaml")
+        sets = sample_object_sets(scenario)
+        plan = np.load(seed_dir / "best_plan.npy")
+        default = json.loads((seed_dir / "test_scores.json").read_text())
+        objects = list(sets.fit.factors) + list(sets.test.factors)
+        n_fit = len(sets.fit.factors)
+        for step in steps:
+            config = _config(step, "hydroelastic_with_fallback")
+            with RolloutEngine(objects, backend="threads", workers=workers,
+                               config=config) as engine:
+                (result,) = engine.run(plan)
+            score = Scorer().score(result.trajectories[:n_fit], sets.fit.labels,
+                                   result.trajectories[n_fit:], sets.test.labels)
+            rows.append({"cell": seed_dir.parent.name, "seed": seed_dir.name,
+                         "step_ms": step * 1e3, "c": score.c, "s": score.s,
+                         "c_default": default["c"], "s_default": default["s"]})
+    return rows
