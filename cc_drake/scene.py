@@ -10,13 +10,11 @@ A :class:`Variation` is the scene of one cube, a ``Diagram`` of
 - two ``VectorLogSink`` loggers sampling the cube's and the robot's state
   every 4 ms frame,
 
-with its own ``Simulator`` and Context. The factor values are applied
-through that Context where Drake allows it reliably (mass and inertia,
-spinning friction, the cube's start height) and at build time where it
-does not: gravity is a plant-wide setting, and the cube's edge and friction
-are written into its SDF before parsing (drake 1.51 can change both on a
-Context, but changing both crashed its broad phase a few steps later;
-reproduced, see docs/rollout.md). The Context after set-up is saved; :meth:`reset`
+with its own ``Simulator`` and Context. Mass (with the inertia), spinning
+friction and the start height are applied through that Context; gravity is a
+plant-wide setting, applied at build time; the cube's edge and friction are
+written into its SDF before parsing (see docs/rollout.md for why, and for
+the drake crash met on the way). The start state is saved; :meth:`reset`
 restores it (~0.05 ms), so a variation is built once and runs any number of
 plans.
 """
@@ -146,9 +144,8 @@ class Variation:
         self.simulator = Simulator(self.diagram)
         self.context = self.simulator.get_mutable_context()
         self._ApplyFactors()
-        # Keep copies of the start state only: cloning the whole Context copies
-        # the SceneGraph's proximity engine, which crashed drake 1.51.1 (in
-        # ProximityEngine's copy) after the cube's shape had been changed.
+        # Keep copies of the start state only: the parameters never change, and
+        # copying them copies the SceneGraph's proximity engine for nothing.
         self._initial_discrete_state = self.context.get_discrete_state().Clone()
         self._initial_abstract_state = self.context.get_abstract_state().Clone()
 
@@ -160,9 +157,7 @@ class Variation:
         (self.robot,) = parser.AddModels(url=TRIFINGER_URL)
         (self.stage,) = parser.AddModels(url=STAGE_URL)
         # Size and friction are written into the cube's SDF text before it is
-        # parsed. drake 1.51.1 can change both on a Context or on the model
-        # (SceneGraph.ChangeShape, AssignRole), but changing both crashed it
-        # (a segfault in the broad phase, FCL) a few steps later, reproducibly.
+        # parsed: one diagram is built per variation anyway (docs/rollout.md).
         (self.cube,) = parser.AddModelsFromString(
             cube_model_text(size=self.factors.size, friction=cube_friction(
                 self.factors.lateral_friction)), "sdf"
@@ -223,9 +218,8 @@ class Variation:
         """Restores the start state (time 0, start pose) and clears the logs.
 
         Only time and state are restored: the parameters (the factors) never
-        change during an episode. (Copying the SceneGraph's parameters with
-        ``SetTimeStateAndParametersFrom`` at every reset crashed drake 1.51.1
-        inside the broad phase after a few episodes.)
+        change during an episode, so nothing copies the SceneGraph's proximity
+        engine at each reset (``SetTimeStateAndParametersFrom`` would).
         """
         self.context.SetTime(0.0)
         self.context.get_mutable_discrete_state().SetFrom(self._initial_discrete_state)
