@@ -156,13 +156,16 @@ def format_time_step_study(study: dict) -> str:
     return "\n".join(lines)
 
 
-def run_transfer_check(result_dir, *, steps=(0.001, 0.0005), workers: int = 2) -> list[dict]:
+def run_transfer_check(result_dir, *, steps=(0.001, 0.0005), seeds=None,
+                       workers: int = 2) -> list[dict]:
     """Do the best plans found at the default step still separate at smaller steps?
 
     For every cell and seed of a results folder: the seed's objects are drawn again from
     its ``scenario.yaml``, the best plan is simulated on the fit and test objects at each
     step, and the test set is scored as the runner does (q_M fitted on the fit set).
 
+    Args:
+        seeds: experiment seeds to check (e.g. ``(0,)``); ``None`` for all.
     Returns:
         One row per cell, seed and step: ``cell, seed, step_ms, c, s`` and the result
         at the default step from ``test_scores.json`` (``c_default, s_default``).
@@ -177,6 +180,8 @@ def run_transfer_check(result_dir, *, steps=(0.001, 0.0005), workers: int = 2) -
     rows = []
     for seed_dir in sorted(Path(result_dir).glob("cells/*/seed_*")):
         if not (seed_dir / "best_plan.npy").is_file():
+            continue
+        if seeds is not None and int(seed_dir.name.removeprefix("seed_")) not in seeds:
             continue
         scenario = read_scenario(seed_dir / "scenario.yaml")
         sets = sample_object_sets(scenario)
