@@ -37,15 +37,14 @@ def _bench_factor_sets(count: int) -> list[Factors]:
 
 
 def _time_episodes(variation, plans) -> tuple[np.ndarray, np.ndarray]:
-    """Per plan: wall time (s) of reset + plan + 198 frames, and of reset alone."""
+    """Per plan: wall time (s) of a whole episode (``Variation.run``), and of its reset."""
     totals, resets = [], []
     for plan in plans:
         start = time.perf_counter()
         variation.begin()
         resets.append(time.perf_counter() - start)
-        variation.plan_source.set_plan(plan)
-        variation.simulator.AdvanceTo(variation.context.get_time() + 0.792)
-        variation.episode()
+        start = time.perf_counter()
+        variation.run(plan)
         totals.append(time.perf_counter() - start)
     return np.array(totals), np.array(resets)
 

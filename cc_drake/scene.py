@@ -252,23 +252,22 @@ class Variation:
         # The source's trajectory is not part of the Context: touch the time so
         # that no output computed from the old trajectory stays cached.
         self.context.SetTime(self.context.get_time())
-        end_time = (knot + 1) * FRAMES_PER_KNOT * FRAME_PERIOD
-        try:
-            self.simulator.AdvanceTo(end_time)
-        except RuntimeError as error:
-            first_line = str(error).strip().splitlines()[0] if str(error).strip() else "?"
-            self._failure = f"solver error at t = {self.context.get_time():.3f} s: {first_line}"
+        self._AdvanceTo((knot + 1) * FRAMES_PER_KNOT * FRAME_PERIOD)
 
     def run(self, plan: np.ndarray) -> Episode:
         """Runs a whole (6, 9) plan (validated by the caller) from the start state."""
         self.begin()
         self.plan_source.set_plan(plan)
+        self._AdvanceTo(EPISODE_DURATION)
+        return self.episode()
+
+    def _AdvanceTo(self, time: float) -> None:
+        """Simulates up to ``time`` (s); a solver error becomes this episode's failure."""
         try:
-            self.simulator.AdvanceTo(EPISODE_DURATION)
+            self.simulator.AdvanceTo(time)
         except RuntimeError as error:
             first_line = str(error).strip().splitlines()[0] if str(error).strip() else "?"
             self._failure = f"solver error at t = {self.context.get_time():.3f} s: {first_line}"
-        return self.episode()
 
     def current_cube_state(self) -> np.ndarray:
         """The cube's state now: (13,) [quaternion wxyz, p_WC xyz (m), w_WC (rad/s), v_WC (m/s)]."""
