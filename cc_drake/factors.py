@@ -41,10 +41,15 @@ FACTOR_UNITS: dict[str, str] = {
 # Physical limits beyond the experiment ranges: what the scene can hold.
 # A cube larger than ~0.2 m does not fit under the fingers; a gravity
 # stronger than -30 m/s² crushes the 0.36 N·m fingers into the table.
+MAX_LATERAL_FRICTION = 4.0
+"""The largest cube coefficient the scene can represent (exclusive): Bullet gives the
+cube-table pair 0.5·mu, and Drake's pair rule 2·a·b/(a + b) against the table's 1.0
+reaches 2 only as the cube's own coefficient goes to infinity (cc_drake.scene.friction)."""
+
 _PHYSICAL_LIMITS: dict[str, tuple[float, float]] = {
     "mass": (0.0, 10.0),  # exclusive low
     "size": (0.0, 0.2),  # exclusive low
-    "lateral_friction": (0.0, 10.0),  # inclusive low
+    "lateral_friction": (0.0, MAX_LATERAL_FRICTION),  # inclusive low, exclusive high
     "spinning_friction": (0.0, 10.0),  # inclusive low
     "gravity": (-30.0, 0.0),  # exclusive high
 }
@@ -57,11 +62,14 @@ class Factors:
     Attributes:
         mass: cube mass in kg, > 0.
         size: cube edge length in m, in (0, 0.2].
-        lateral_friction: Coulomb coefficient of the cube against the table
-            and the fingertips (the effective pair value), >= 0.
-        spinning_friction: torsional friction coefficient (Bullet's
-            spinning friction) in m, >= 0: the torque about a contact
-            normal is at most ``spinning_friction * f_n``.
+        lateral_friction: the cube's own Bullet friction coefficient, as in the
+            paper's system, in [0, 4): Bullet multiplies it with the partner's
+            (table, arena and finger links: 0.5), so the cube slides on the table
+            with 0.5 · ``lateral_friction``.
+        spinning_friction: the cube's own Bullet spinning (torsional) friction
+            coefficient, in m, >= 0: Bullet combines it as 0.5 · ``spinning_friction``
+            with every partner, and the torque about a contact normal is at most
+            that times the contact's normal force.
         gravity: z component of gravity in m/s², < 0 (acts on the robot too).
 
     >>> Factors(mass=0.1).mass
@@ -123,6 +131,8 @@ def _check(name: str, value: float) -> None:
         ok, rule = low < value <= high, f"> 0 and <= {high:g}{unit_text}"
     elif name == "gravity":
         ok, rule = low <= value < high, f"< 0 and >= {low:g}{unit_text}"
+    elif name == "lateral_friction":
+        ok, rule = low <= value < high, f">= 0 and < {high:g} (the scene can not represent more)"
     else:
         ok, rule = low <= value <= high, f">= 0 and <= {high:g}"
     if not ok:

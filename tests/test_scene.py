@@ -6,7 +6,8 @@ from pydrake.multibody.plant import MultibodyPlantConfig
 
 from cc_drake import Factors
 from cc_drake.rollout import RolloutEngine
-from cc_drake.scene import SceneConfig, Variation, cube_friction, cube_model_text
+from cc_drake.scene import SceneConfig, Variation, cube_model_text, start_height
+from cc_drake.scene.friction import bullet_lateral_pairs, drake_coefficients, drake_pair
 
 CASES = {
     "light": Factors(mass=0.05),
@@ -41,8 +42,12 @@ def test_larger_lateral_friction_slides_less(pushed):
     assert _travel(pushed["slippery"]) > 1.5 * _travel(pushed["grippy"])
 
 
-def test_a_bigger_cube_starts_higher(pushed):
-    assert pushed["small"][0, 2] == pytest.approx(0.025, abs=5e-4)
+def test_cubes_start_where_the_original_starts_them(pushed):
+    """The original starts every cube at the default cube's 0.0325 m: a small one drops
+    to rest on the table; a big one starts resting (docs/fidelity.md)."""
+    assert start_height(0.05) == 0.0325
+    assert pushed["small"][0, 2] == pytest.approx(0.0325, abs=5e-4)
+    assert pushed["small"][40, 2] == pytest.approx(0.025, abs=5e-4)
     assert pushed["big"][0, 2] == pytest.approx(0.05, abs=5e-4)
 
 
@@ -50,13 +55,41 @@ def test_weaker_gravity_changes_the_trajectory(pushed):
     assert np.abs(pushed["moon"] - pushed["earth"]).max() > 0.005
 
 
-def test_friction_pairs_combine_to_the_factor():
-    for mu in (0.0, 0.1, 0.55, 1.0):
-        mu_c = cube_friction(mu)
-        combined = 0.0 if mu == 0 else 2 * mu_c * 1.0 / (mu_c + 1.0)
-        assert combined == pytest.approx(mu)
-    with pytest.raises(ValueError, match="lateral_friction = 2.5"):
-        cube_friction(2.5)
+@pytest.mark.parametrize("mu", [0.0, 0.1, 0.55, 1.0, 3.0])
+def test_friction_pairs_equal_bullets_products(mu):
+    """Cube-stage and cube-finger 0.5 mu, finger-stage 0.25, as Bullet multiplies them."""
+    c = drake_coefficients(mu)
+    bullet = bullet_lateral_pairs(mu)
+    assert bullet["cube_stage"] == pytest.approx(0.5 * mu)
+    assert drake_pair(c.cube, c.stage) == pytest.approx(bullet["cube_stage"])
+    assert drake_pair(c.cube, c.finger_cube) == pytest.approx(bullet["cube_finger"])
+    assert drake_pair(c.finger_stage, c.stage) == pytest.approx(bullet["finger_stage"])
+
+
+def test_the_scene_gives_each_pair_its_bullet_value():
+    """Read back from the SceneGraph: each geometry's coefficient and the collision filters."""
+    variation = Variation(Factors(lateral_friction=0.4))
+    inspector = variation.scene_graph.model_inspector()
+    expected = drake_coefficients(0.4)
+
+    def mu(geometry_id):
+        return inspector.GetProximityProperties(geometry_id).GetProperty(
+            "material", "coulomb_friction").dynamic_friction()
+
+    cube = variation.scene._ProximityIds(variation.cube)
+    fingers = variation.scene._ProximityIds(variation.robot)
+    assert [mu(g) for g in cube] == [pytest.approx(expected.cube)]
+    stage_copies = [g for g in fingers if inspector.GetName(g).endswith("::stage")]
+    cube_copies = [g for g in fingers if g not in stage_copies]
+    assert len(stage_copies) == len(cube_copies) == 9  # upper, middle, lower x 3 fingers
+    assert [mu(g) for g in cube_copies] == [pytest.approx(expected.finger_cube)] * 9
+    assert [mu(g) for g in stage_copies] == [pytest.approx(expected.finger_stage)] * 9
+    assert inspector.CollisionFiltered(stage_copies[0], cube[0])
+    assert not inspector.CollisionFiltered(cube_copies[0], cube[0])
+    table = variation.scene._ProximityIds(variation.scene.stage)[0]
+    assert inspector.CollisionFiltered(cube_copies[0], table)
+    assert not inspector.CollisionFiltered(stage_copies[0], table)
+    assert mu(table) == pytest.approx(expected.stage)
 
 
 def test_factors_reach_the_context_and_the_model():
@@ -66,10 +99,11 @@ def test_factors_reach_the_context_and_the_model():
     plant_context = variation.plant.GetMyContextFromRoot(variation.context)
     assert variation.cube_body.get_mass(plant_context) == pytest.approx(0.1)
     assert variation.plant.gravity_field().gravity_vector()[2] == pytest.approx(-3.0)
-    assert "0.06 0.06 0.06" in cube_model_text(size=0.06, friction=cube_friction(0.4))
+    assert "0.06 0.06 0.06" in cube_model_text(size=0.06)
     spin_context = variation.spinning_friction.GetMyContextFromRoot(variation.context)
-    mu_spin, inertia = spin_context.get_numeric_parameter(0).value()
-    assert mu_spin == pytest.approx(0.2)
+    mu_stage, mu_finger, inertia = spin_context.get_numeric_parameter(0).value()
+    assert mu_stage == pytest.approx(0.5 * 0.2)  # Bullet: the cube's 0.2 x the partner's 0.5
+    assert mu_finger == pytest.approx(0.5 * 0.2)
     assert inertia == pytest.approx(0.1 * 0.06**2 / 6)
 
 

@@ -35,7 +35,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.multibody.plant import ContactResults
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-_MU_SPIN, _INERTIA = 0, 1
+_MU_STAGE, _MU_FINGER, _INERTIA = 0, 1, 2
 
 
 class SpinningFriction(LeafSystem):
@@ -56,11 +56,14 @@ class SpinningFriction(LeafSystem):
     (size ``plant.num_velocities()``) to the plant's applied-generalized-force
     input.
 
-    Parameters (per Context, :meth:`SetParameters`): ``mu_spin`` (m) and the
-    cube's moment of inertia about any axis through its centre (kg·m²).
+    Parameters (per Context, :meth:`SetParameters`): the pair coefficients (m) of
+    the cube against the stage (``mu_stage``: every body not of ``robot_instance``)
+    and against the fingers (``mu_finger``), and the cube's moment of inertia about
+    any axis through its centre (kg·m²).
     """
 
-    def __init__(self, plant, scene_graph, cube_body, *, mu_spin: float = 0.001,
+    def __init__(self, plant, scene_graph, cube_body, robot_instance, *,
+                 mu_stage: float = 0.0005, mu_finger: float = 0.1001,
                  inertia: float = 2.34375e-4):
         super().__init__()
         self._cube = cube_body.index()
@@ -77,7 +80,8 @@ class SpinningFriction(LeafSystem):
             geometry_id: plant.GetBodyFromFrameId(inspector.GetFrameId(geometry_id)).index()
             for geometry_id in inspector.GetAllGeometryIds()
         }
-        self.DeclareNumericParameter(BasicVector([mu_spin, inertia]))
+        self._finger_bodies = frozenset(plant.GetBodyIndices(robot_instance))
+        self.DeclareNumericParameter(BasicVector([mu_stage, mu_finger, inertia]))
         self._contact_results_port = self.DeclareAbstractInputPort(
             "contact_results", AbstractValue.Make(ContactResults())
         )
@@ -86,35 +90,45 @@ class SpinningFriction(LeafSystem):
             "generalized_force", self._num_velocities, self._CalcGeneralizedForce
         )
 
-    def SetParameters(self, context, *, mu_spin: float, inertia: float) -> None:
-        """Sets ``mu_spin`` (>= 0) and the cube's inertia (> 0) on this system's Context."""
+    def SetParameters(self, context, *, mu_stage: float, mu_finger: float,
+                      inertia: float) -> None:
+        """Sets the pair coefficients (>= 0, m) and the cube's inertia (> 0) on a Context."""
         parameters = context.get_mutable_numeric_parameter(0)
-        parameters.SetAtIndex(_MU_SPIN, float(mu_spin))
+        parameters.SetAtIndex(_MU_STAGE, float(mu_stage))
+        parameters.SetAtIndex(_MU_FINGER, float(mu_finger))
         parameters.SetAtIndex(_INERTIA, float(inertia))
 
     def _CalcGeneralizedForce(self, context, output):
         results = self._contact_results_port.Eval(context)
-        cube, body_of = self._cube, self._body_of_geometry
-        contacts = []  # (unit normal n (3,), force on one of the two bodies (3,))
+        cube, body_of, fingers = self._cube, self._body_of_geometry, self._finger_bodies
+        # (unit normal n (3,), force on one of the two bodies (3,), partner is a finger)
+        contacts = []
         for i in range(results.num_hydroelastic_contacts()):
             info = results.hydroelastic_contact_info(i)
             surface = info.contact_surface()
-            if body_of[surface.id_M()] == cube or body_of[surface.id_N()] == cube:
+            body_m, body_n = body_of[surface.id_M()], body_of[surface.id_N()]
+            if cube in (body_m, body_n):
                 # A cube patch lies in one plane (the table, a wall face): any
                 # face's normal is the patch's.
-                contacts.append((surface.face_normal(0), info.F_Ac_W().translational()))
+                other = body_n if body_m == cube else body_m
+                contacts.append((surface.face_normal(0), info.F_Ac_W().translational(),
+                                 other in fingers))
         for i in range(results.num_point_pair_contacts()):
             info = results.point_pair_contact_info(i)
-            if info.bodyA_index() == cube or info.bodyB_index() == cube:
-                contacts.append((info.point_pair().nhat_BA_W, info.contact_force()))
+            body_a, body_b = info.bodyA_index(), info.bodyB_index()
+            if cube in (body_a, body_b):
+                other = body_b if body_a == cube else body_a
+                contacts.append((info.point_pair().nhat_BA_W, info.contact_force(),
+                                 other in fingers))
         tau = np.zeros(self._num_velocities)
         if contacts:
-            mu_spin, inertia = context.get_numeric_parameter(0).value()
+            mu_stage, mu_finger, inertia = context.get_numeric_parameter(0).value()
             w_WC = self._cube_state_port.Eval(context)[7:10]
             cap_per_spin = inertia / (self._time_step * len(contacts))
             torque = np.zeros(3)
-            for normal, force in contacts:
+            for normal, force, with_finger in contacts:
                 spin = float(w_WC @ normal)
+                mu_spin = mu_finger if with_finger else mu_stage
                 magnitude = min(mu_spin * abs(float(force @ normal)), cap_per_spin * abs(spin))
                 torque -= np.copysign(magnitude, spin) * normal
             tau[self._w_slice] = torque

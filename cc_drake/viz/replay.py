@@ -159,20 +159,20 @@ class DisplayScene:
     def __init__(self, meshcat, factors, labels, offsets):
         from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams
         from pydrake.math import RigidTransform
-        from pydrake.multibody.plant import AddMultibodyPlantSceneGraph
         from pydrake.systems.framework import DiagramBuilder
+
+        from cc_drake.scene import add_cube_scene
 
         builder = DiagramBuilder()
         self._copies = []
         for index, (factors_i, label) in enumerate(zip(factors, labels, strict=True)):
-            plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
-            plant.set_name(f"plant_{index}")
-            scene_graph.set_name(f"scene_graph_{index}")
-            robot, cube = self._LoadModels(plant, scene_graph, factors_i, int(label))
+            # The simulation's own scene (models, sizes), only drawn: no plan is run.
+            scene = add_cube_scene(builder, factors_i, name=f"cube_scene_{index}")
+            self._ColourCube(scene, int(label))
             MeshcatVisualizer.AddToBuilder(
-                builder, scene_graph, meshcat, MeshcatVisualizerParams(prefix=f"object_{index}")
-            )
-            self._copies.append((plant, robot, cube))
+                builder, scene.GetOutputPort("query_object"), meshcat,
+                MeshcatVisualizerParams(prefix=f"object_{index}"))
+            self._copies.append((scene.plant, scene.robot, scene.cube))
         self.diagram = builder.Build()
         self.diagram.set_name("cc_drake_replay")
         self.context = self.diagram.CreateDefaultContext()
@@ -180,29 +180,16 @@ class DisplayScene:
             meshcat.SetTransform(f"/drake/object_{index}", RigidTransform(np.asarray(offset)))
 
     @staticmethod
-    def _LoadModels(plant, scene_graph, factors: Factors, label: int):
-        from pydrake.geometry import Box, IllustrationProperties, Rgba, Role, RoleAssign
-        from pydrake.multibody.parsing import Parser
+    def _ColourCube(scene, label: int) -> None:
+        from pydrake.geometry import IllustrationProperties, Rgba, Role, RoleAssign
 
-        from cc_drake.models import CUBE_URL, STAGE_URL, TRIFINGER_URL, configure_parser
-
-        parser = Parser(plant)
-        configure_parser(parser)
-        (robot,) = parser.AddModels(url=TRIFINGER_URL)
-        parser.AddModels(url=STAGE_URL)
-        (cube,) = parser.AddModels(url=CUBE_URL)
-        plant.Finalize()
-        inspector = scene_graph.model_inspector()
-        frame_id = plant.GetBodyFrameIdOrThrow(plant.GetBodyByName("cube", cube).index())
-        size = factors.size
+        inspector = scene.scene_graph.model_inspector()
+        frame_id = scene.plant.GetBodyFrameIdOrThrow(scene.cube_body.index())
         for geometry_id in inspector.GetGeometries(frame_id, Role.kIllustration):
-            scene_graph.ChangeShape(plant.get_source_id(), geometry_id, Box(size, size, size))
             properties = IllustrationProperties(inspector.GetIllustrationProperties(geometry_id))
             properties.UpdateProperty("phong", "diffuse", Rgba(*hex_to_rgb(GROUP_COLOURS[label])))
-            scene_graph.AssignRole(
-                plant.get_source_id(), geometry_id, properties, RoleAssign.kReplace
-            )
-        return robot, cube
+            scene.scene_graph.AssignRole(
+                scene.plant.get_source_id(), geometry_id, properties, RoleAssign.kReplace)
 
     def publish(self, time: float, robot_positions, cube_positions) -> None:
         """Shows every copy at ``time``: robot q (9,) and cube [quat wxyz, p] (7,) each."""
@@ -225,7 +212,9 @@ def _Frames(rollout, factors) -> tuple[np.ndarray, np.ndarray]:
     robot = np.concatenate(
         [np.tile(START_POSITIONS, (count, 1, 1)), rollout.robot_states[:, :, :9]], axis=1
     )
-    cube_start = np.array([[1.0, 0, 0, 0, 0, 0, f.size / 2.0] for f in factors])[:, None]
+    from cc_drake.scene import start_height
+
+    cube_start = np.array([[1.0, 0, 0, 0, 0, 0, start_height(f.size)] for f in factors])[:, None]
     cube = np.concatenate([cube_start, rollout.cube_states[:, :, :7]], axis=1)
     for states in (robot, cube):
         for episode in states:

@@ -61,7 +61,7 @@ def test_files_load_with_a_plain_parser():
     assert cube.is_floating_base_body()
 
 
-def test_effort_limits_and_pd_gains_come_from_the_sdf():
+def test_effort_limits_come_from_the_sdf_and_the_torque_law_replaces_the_pd():
     def load(parser):
         configure_parser(parser)
         return parser.AddModels(url=TRIFINGER_URL)
@@ -70,8 +70,27 @@ def test_effort_limits_and_pd_gains_come_from_the_sdf():
     for index in plant.GetJointActuatorIndices():
         actuator = plant.get_joint_actuator(index)
         assert actuator.effort_limit() == pytest.approx(0.36)
-        assert actuator.has_controller()
-        assert actuator.get_controller_gains().p == pytest.approx(10.0)
+        assert not actuator.has_controller()  # cc_drake.systems.torque_law instead
+
+
+def test_link_inertias_are_bullets():
+    """Bullet computes the link inertias from the collision shapes (read with pybullet's
+    getDynamicsInfo); ours are those, not the URDF's."""
+    def load(parser):
+        configure_parser(parser)
+        return parser.AddModels(url=TRIFINGER_URL)
+
+    plant, _ = _plant(load)
+    principal = {"upper": [9.43e-05, 5.7442e-04, 6.0436e-04],
+                 "middle": [9.279e-05, 5.6358e-04, 5.9349e-04],
+                 "lower": [4.94e-06, 9.385e-05, 9.482e-05]}
+    for link, expected in principal.items():
+        inertia = plant.GetBodyByName(f"finger_0_{link}_link").default_rotational_inertia()
+        com = plant.GetBodyByName(f"finger_0_{link}_link").default_com()
+        about_com = inertia.ShiftToCenterOfMass(
+            plant.GetBodyByName(f"finger_0_{link}_link").default_mass(), com)
+        np.testing.assert_allclose(np.sort(about_com.CalcPrincipalMomentsOfInertia()),
+                                   expected, rtol=2e-3)
 
 
 def test_unknown_model_is_a_clear_error():

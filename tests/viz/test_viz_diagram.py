@@ -18,22 +18,33 @@ from cc_drake.viz.diagram import (
 
 SYSTEMS = {
     "plan_source": "TrajectorySource",
-    "plant": "MultibodyPlant",
-    "scene_graph": "SceneGraph",
-    "spinning_friction": "cc_drake.systems.spinning_friction.SpinningFriction",
+    "cube_scene": "cc_drake.scene.diagram.CubeScene",
     "cube_logger": "VectorLogSink",
     "robot_logger": "VectorLogSink",
 }
+"""A variation's own systems (depth 1): the scene is one composable diagram."""
 
 WIRES = {
-    ("plan_source", "y0", "plant", "trifinger_desired_state"),
-    ("plant", "geometry_pose", "scene_graph", "plant_pose"),
-    ("scene_graph", "query", "plant", "geometry_query"),
-    ("plant", "contact_results", "spinning_friction", "contact_results"),
-    ("plant", "cube_state", "cube_logger", "data"),
-    ("plant", "trifinger_state", "robot_logger", "data"),
+    ("plan_source", "y0", "cube_scene", "joint_targets"),
+    ("cube_scene", "cube_state", "cube_logger", "data"),
+    ("cube_scene", "robot_state", "robot_logger", "data"),
 }
-"""Wires every variation has (the spinning-friction system may read more of the plant)."""
+"""Connected by the scene's exported port names."""
+
+INSIDE = {
+    "plant": "MultibodyPlant",
+    "scene_graph": "SceneGraph",
+    "torque_law": "cc_drake.systems.torque_law.FingerTorqueLaw",
+    "spinning_friction": "cc_drake.systems.spinning_friction.SpinningFriction",
+}
+
+INSIDE_WIRES = {
+    ("torque_law", "torque", "plant", "trifinger_actuation"),
+    ("plant", "trifinger_state", "torque_law", "robot_state"),
+    ("plant", "contact_results", "spinning_friction", "contact_results"),
+    ("spinning_friction", "generalized_force", "plant", "applied_generalized_force"),
+}
+"""Inside the scene (depth 2)."""
 
 needs_graphviz = pytest.mark.skipif(
     shutil.which("dot") is None,
@@ -54,23 +65,22 @@ def test_dot_file_has_the_systems_and_their_connections(tmp_path):
     parsed = parse_diagram_dot(text)
     assert parsed.systems == SYSTEMS
     wires = _Wires(parsed.connections)
-    assert WIRES <= wires
-    feedback = {wire for wire in wires if wire[0] == "spinning_friction"}
-    assert len(feedback) == 1 and feedback.pop()[2] == "plant"  # its torque goes back in
-    assert {wire[0] for wire in wires} | {wire[2] for wire in wires} == set(SYSTEMS)
+    assert WIRES == wires
     assert "mass 0.1 kg" in text and "gravity -4 m/s²" in text
 
 
-def test_split_plant_keeps_the_same_wiring():
-    parsed = parse_diagram_dot(variation_diagram_dot(split_plant=True))
-    assert parsed.systems == SYSTEMS
-    assert WIRES <= _Wires(parsed.connections)
+def test_the_scene_inside_and_the_split_plant_keep_the_wiring():
+    for split in (False, True):
+        parsed = parse_diagram_dot(variation_diagram_dot(max_depth=2, split_plant=split))
+        assert INSIDE.items() <= parsed.systems.items()
+        assert INSIDE_WIRES <= _Wires(parsed.connections)
 
 
 def test_without_spinning_friction_the_system_is_absent():
     from cc_drake.scene import SceneConfig
 
-    parsed = parse_diagram_dot(variation_diagram_dot(config=SceneConfig(spinning_friction=False)))
+    parsed = parse_diagram_dot(
+        variation_diagram_dot(config=SceneConfig(spinning_friction=False), max_depth=2))
     assert "spinning_friction" not in parsed.systems
     assert not any("spinning_friction" in wire for wire in _Wires(parsed.connections))
 

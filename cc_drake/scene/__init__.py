@@ -1,0 +1,26 @@
+"""The Drake scene: one diagram per factor variation (SPEC §3–§5).
+
+- :class:`CubeScene` / :func:`add_cube_scene`: one variation's plant, scene graph,
+  torque law and spinning friction as a composable ``Diagram`` with named ports,
+  for any Drake project (:mod:`cc_drake.scene.diagram`).
+- :class:`Variation`: a ``CubeScene`` with its plan source, loggers and Simulator,
+  reset and run plan after plan (:mod:`cc_drake.scene.variation`).
+- :class:`SceneConfig`: how a variation is simulated (:mod:`cc_drake.scene.config`).
+- :mod:`cc_drake.scene.friction`: Bullet's friction pair rules met in Drake.
+"""
+
+from cc_drake.scene.config import SceneConfig, default_plant_config
+from cc_drake.scene.diagram import CubeScene, add_cube_scene, cube_model_text, start_height
+from cc_drake.scene.variation import ARENA_RADIUS, Episode, Variation, _CheckCube  # noqa: F401
+
+__all__ = [
+    "ARENA_RADIUS",
+    "CubeScene",
+    "Episode",
+    "SceneConfig",
+    "Variation",
+    "add_cube_scene",
+    "cube_model_text",
+    "default_plant_config",
+    "start_height",
+]

@@ -1,0 +1,65 @@
+"""How a variation is simulated (not what it is: that is :class:`cc_drake.Factors`)."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+from pydrake.multibody.plant import MultibodyPlantConfig
+
+from cc_drake.episode import FRAME_PERIOD
+
+LINK_DRAG_MODELS = ("exact", "joint", "none")
+SPINNING_MODELS = ("table", "per_contact")
+
+
+def default_plant_config() -> MultibodyPlantConfig:
+    """The plant settings chosen by the time-step study (docs/time_step_study.md)."""
+    return MultibodyPlantConfig(
+        time_step=FRAME_PERIOD,
+        contact_model="hydroelastic_with_fallback",
+        discrete_contact_approximation="lagged",
+    )
+
+
+@dataclasses.dataclass
+class SceneConfig:
+    """How a variation is simulated.
+
+    Attributes:
+        plant: Drake's own plant settings; ``time_step`` must divide the 4 ms frame.
+            The torque law is evaluated at every plant step (at the default 4 ms, once
+            per frame, as in the original).
+        spinning_friction: add the spinning-friction system (SPEC §4). Off, the
+            ``spinning_friction`` factor has no effect.
+        spinning_model: ``"table"`` (the table's spin resistance from the cube's net
+            contact force, C++: :mod:`cc_drake.systems.table_spinning_friction`) or
+            ``"per_contact"`` (every contact, a Python system:
+            :mod:`cc_drake.systems.spinning_friction`).
+        link_drag: Bullet's velocity damping of the finger links: ``"exact"`` (the
+            :class:`~cc_drake.systems.link_drag.LinkDrag` system), ``"joint"`` (a
+            joint damping fitted to it, in the torque law: no Python in the loop) or
+            ``"none"`` (docs/fidelity.md measures all three).
+    """
+
+    plant: MultibodyPlantConfig = dataclasses.field(default_factory=default_plant_config)
+    spinning_friction: bool = True
+    spinning_model: str = "table"
+    link_drag: str = "joint"
+
+    def __post_init__(self) -> None:
+        if self.spinning_model not in SPINNING_MODELS:
+            raise ValueError(f"SceneConfig: spinning_model = {self.spinning_model!r} is unknown; "
+                             f"choose one of {list(SPINNING_MODELS)}")
+        if self.link_drag not in LINK_DRAG_MODELS:
+            raise ValueError(f"SceneConfig: link_drag = {self.link_drag!r} is unknown; "
+                             f"choose one of {list(LINK_DRAG_MODELS)}")
+        step = self.plant.time_step
+        if not (step > 0 and np.isfinite(step)):
+            raise ValueError(f"SceneConfig: plant.time_step = {step!r} must be > 0")
+        ratio = FRAME_PERIOD / step
+        if abs(ratio - round(ratio)) > 1e-9:
+            raise ValueError(
+                f"SceneConfig: plant.time_step = {step!r} must divide the "
+                f"{FRAME_PERIOD * 1e3:g} ms frame (e.g. 0.004, 0.002, 0.001)"
+            )

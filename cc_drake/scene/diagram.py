@@ -1,0 +1,268 @@
+"""One variation's scene as a composable Drake piece: :class:`CubeScene`.
+
+A ``CubeScene`` is a ``Diagram`` holding the ``MultibodyPlant`` and ``SceneGraph`` with
+the TriFinger, the stage and the cube loaded from SDF (``package://cc_drake/...``),
+the original's torque law (:class:`~cc_drake.systems.torque_law.FingerTorqueLaw`) and
+spinning friction (:class:`~cc_drake.systems.spinning_friction.SpinningFriction`), for
+one set of :class:`~cc_drake.Factors`. Add it to any ``DiagramBuilder``
+(:func:`add_cube_scene`) and connect it by port name:
+
+.. pydrake_system::
+
+    name: CubeScene
+    input_ports:
+    - joint_targets
+    output_ports:
+    - cube_state
+    - robot_state
+    - joint_torques
+    - contact_results
+    - query_object
+
+``joint_targets``: q* (9, rad), actuator order. ``cube_state``: (13,) [quaternion
+wxyz, p_WC (m), w_WC (rad/s), v_WC (m/s)] (:mod:`cc_drake.episode` names the
+slices). ``robot_state``: [q (9, rad); v (9, rad/s)]. ``joint_torques``: the motors'
+torques (9, N·m). ``contact_results``: the plant's. ``query_object``: the SceneGraph's,
+for a visualizer.
+
+Which factor goes where: the cube's edge is written into its SDF before parsing;
+gravity is set on the plant (plant-wide, so one plant per gravity value); the
+lateral friction coefficients of every geometry are assigned before any Context
+exists (:mod:`cc_drake.scene.friction`); mass with its inertia, spinning friction and
+the start pose are Context values, applied by :meth:`CubeScene.SetFactors`.
+"""
+
+from __future__ import annotations
+
+import re
+
+from pydrake.geometry import (
+    CollisionFilterDeclaration,
+    GeometrySet,
+    ProximityProperties,
+    Role,
+    RoleAssign,
+)
+from pydrake.math import RigidTransform
+from pydrake.multibody.parsing import Parser
+from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction
+from pydrake.multibody.tree import SpatialInertia
+from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.primitives import Adder
+
+from cc_drake.episode import START_POSITIONS
+from cc_drake.factors import Factors
+from cc_drake.models import STAGE_URL, TRIFINGER_URL, configure_parser, model_path
+from cc_drake.scene.config import SceneConfig
+from cc_drake.scene.friction import drake_coefficients, spinning_pairs
+from cc_drake.systems.link_drag import LinkDrag
+from cc_drake.systems.spinning_friction import SpinningFriction
+from cc_drake.systems.table_spinning_friction import TableSpinningFriction
+from cc_drake.systems.torque_law import FingerTorqueLaw, TorqueLawGains
+
+START_HEIGHT = 0.0325
+"""Height (m) of the cube's centre at the start. The original starts every cube where
+CausalWorld's default 0.065 m cube rests, whatever its size: a smaller cube drops
+onto the table (0.05 m: 7.5 mm, ~40 ms); see :func:`start_height` for larger ones."""
+
+STAGE_COPY_SUFFIX = "::stage"
+"""Name suffix of the finger collision geometries that touch only the stage."""
+
+
+def start_height(size: float) -> float:
+    """The cube centre's start height (m): the original's 0.0325 m, or ``size / 2``.
+
+    A cube larger than the default would start inside the table there; Bullet pushes
+    it out over ~150 ms, a stiff Drake contact in one step, so it starts resting.
+
+    >>> start_height(0.05), start_height(0.1)
+    (0.0325, 0.05)
+    """
+    return max(START_HEIGHT, size / 2.0)
+
+
+def cube_model_text(*, size: float) -> str:
+    """The cube's SDF (``cube.sdf``) with another edge length (m).
+
+    >>> "0.05 0.05 0.05" in cube_model_text(size=0.05)
+    True
+    """
+    text = model_path("cube.sdf").read_text()
+    text, boxes = re.subn(r"<size>[^<]*</size>", f"<size>{size!r} {size!r} {size!r}</size>", text)
+    if boxes != 2:
+        raise RuntimeError(f"cube.sdf: expected 2 box sizes, found {boxes}")
+    return text
+
+
+class CubeScene(Diagram):
+    """The plant, scene graph, torque law and spinning friction of one variation.
+
+    Args:
+        factors: the causal factors of this copy of the scene.
+        config: simulation settings (``None``: :class:`SceneConfig` defaults).
+
+    Attributes:
+        plant, scene_graph: the plant (named ``plant``) and its SceneGraph.
+        robot, stage, cube: their model instances; ``cube_body`` the cube's body.
+        spinning_friction: the system, or ``None`` when the config turns it off.
+    """
+
+    def __init__(self, factors: Factors, config: SceneConfig | None = None):
+        super().__init__()
+        if not isinstance(factors, Factors):
+            raise TypeError(f"factors must be a cc_drake.Factors, not {type(factors).__name__}")
+        self.factors = factors
+        self.config = SceneConfig() if config is None else config
+        builder = DiagramBuilder()
+        plant, scene_graph = AddMultibodyPlant(self.config.plant, builder)
+        plant.set_name("plant")
+        scene_graph.set_name("scene_graph")
+        parser = Parser(plant)
+        configure_parser(parser)
+        (self.robot,) = parser.AddModels(url=TRIFINGER_URL)
+        (self.stage,) = parser.AddModels(url=STAGE_URL)
+        (self.cube,) = parser.AddModelsFromString(cube_model_text(size=factors.size), "sdf")
+        self.plant, self.scene_graph = plant, scene_graph
+        stage_copies = self._CopyFingerGeometries()
+        plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, factors.gravity])
+        plant.Finalize()
+        self.cube_body = plant.GetBodyByName("cube", self.cube)
+        self._AssignFriction(stage_copies)
+
+        drag = self.config.link_drag
+        gains = TorqueLawGains() if drag == "joint" else TorqueLawGains(link_drag=(0.0, 0.0, 0.0))
+        torque_law = builder.AddSystem(FingerTorqueLaw(gains))
+        torque_law.set_name("torque_law")
+        builder.Connect(plant.get_state_output_port(self.robot),
+                        torque_law.GetInputPort("robot_state"))
+        builder.Connect(torque_law.GetOutputPort("torque"),
+                        plant.get_actuation_input_port(self.robot))
+        builder.ExportInput(torque_law.GetInputPort("joint_targets"), "joint_targets")
+        generalized_forces = []
+        self.spinning_friction = None
+        if self.config.spinning_friction and self.config.spinning_model == "table":
+            spin = builder.AddSystem(TableSpinningFriction(
+                plant, self.cube_body, mu_spin=self._SpinningPairs()["cube_stage"],
+                inertia=factors.mass * factors.size**2 / 6.0))
+            spin.set_name("spinning_friction")
+            builder.Connect(plant.get_state_output_port(self.cube), spin.GetInputPort("cube_state"))
+            builder.Connect(plant.get_generalized_contact_forces_output_port(self.cube),
+                            spin.GetInputPort("contact_force"))
+            generalized_forces.append(spin.GetOutputPort("generalized_force"))
+            self.spinning_friction = spin
+        elif self.config.spinning_friction:
+            spin = builder.AddSystem(
+                SpinningFriction(plant, scene_graph, self.cube_body, self.robot))
+            spin.set_name("spinning_friction")
+            builder.Connect(plant.get_contact_results_output_port(),
+                            spin.GetInputPort("contact_results"))
+            builder.Connect(plant.get_state_output_port(self.cube), spin.GetInputPort("cube_state"))
+            generalized_forces.append(spin.GetOutputPort("generalized_force"))
+            self.spinning_friction = spin
+        if drag == "exact":
+            link_drag = builder.AddSystem(LinkDrag(plant, self.robot))
+            link_drag.set_name("link_drag")
+            builder.Connect(plant.get_state_output_port(self.robot),
+                            link_drag.GetInputPort("robot_state"))
+            generalized_forces.append(link_drag.GetOutputPort("generalized_force"))
+        self._ConnectGeneralizedForces(builder, generalized_forces)
+        builder.ExportOutput(plant.get_state_output_port(self.cube), "cube_state")
+        builder.ExportOutput(plant.get_state_output_port(self.robot), "robot_state")
+        builder.ExportOutput(torque_law.GetOutputPort("torque"), "joint_torques")
+        builder.ExportOutput(plant.get_contact_results_output_port(), "contact_results")
+        builder.ExportOutput(scene_graph.get_query_output_port(), "query_object")
+        builder.BuildInto(self)
+        self.set_name("cube_scene")
+
+    def _ConnectGeneralizedForces(self, builder, ports: list) -> None:
+        """Feeds the sum of ``ports`` to the plant's applied generalized force."""
+        target = self.plant.get_applied_generalized_force_input_port()
+        if len(ports) == 1:
+            builder.Connect(ports[0], target)
+        elif len(ports) > 1:
+            adder = builder.AddSystem(Adder(len(ports), self.plant.num_velocities()))
+            adder.set_name("generalized_forces")
+            for index, port in enumerate(ports):
+                builder.Connect(port, adder.get_input_port(index))
+            builder.Connect(adder.get_output_port(), target)
+
+    def _ProximityIds(self, instance) -> list:
+        inspector = self.scene_graph.model_inspector()
+        ids = []
+        for body_index in self.plant.GetBodyIndices(instance):
+            frame_id = self.plant.GetBodyFrameIdOrThrow(body_index)
+            ids += list(inspector.GetGeometries(frame_id, Role.kProximity))
+        return ids
+
+    def _CopyFingerGeometries(self) -> list:
+        """Registers a stage-only copy of every finger collision geometry (before Finalize)."""
+        inspector = self.scene_graph.model_inspector()
+        copies = []
+        for geometry_id in self._ProximityIds(self.robot):
+            body = self.plant.GetBodyFromFrameId(inspector.GetFrameId(geometry_id))
+            copies.append(self.plant.RegisterCollisionGeometry(
+                body, inspector.GetPoseInFrame(geometry_id), inspector.GetShape(geometry_id),
+                inspector.GetName(geometry_id).split("::")[-1] + STAGE_COPY_SUFFIX,
+                ProximityProperties(inspector.GetProximityProperties(geometry_id))))
+        return copies
+
+    def _AssignFriction(self, stage_copies: list) -> None:
+        """Every geometry's Coulomb coefficient and the filters that make each pair exact."""
+        mu = drake_coefficients(self.factors.lateral_friction)
+        finger_ids = [g for g in self._ProximityIds(self.robot) if g not in set(stage_copies)]
+        cube_ids = self._ProximityIds(self.cube)
+        stage_ids = self._ProximityIds(self.stage)
+        for ids, value in ((cube_ids, mu.cube), (stage_ids, mu.stage),
+                           (finger_ids, mu.finger_cube), (stage_copies, mu.finger_stage)):
+            for geometry_id in ids:
+                self._SetFriction(geometry_id, value)
+        filters = (CollisionFilterDeclaration()
+                   .ExcludeBetween(GeometrySet(finger_ids), GeometrySet(stage_ids + stage_copies))
+                   .ExcludeWithin(GeometrySet(finger_ids))
+                   .ExcludeBetween(GeometrySet(stage_copies), GeometrySet(cube_ids)))
+        self.scene_graph.collision_filter_manager().Apply(filters)
+
+    def _SetFriction(self, geometry_id, mu: float) -> None:
+        inspector = self.scene_graph.model_inspector()
+        properties = ProximityProperties(inspector.GetProximityProperties(geometry_id))
+        properties.UpdateProperty("material", "coulomb_friction", CoulombFriction(mu, mu))
+        self.scene_graph.AssignRole(self.plant.get_source_id(), geometry_id, properties,
+                                    RoleAssign.kReplace)
+
+    def _SpinningPairs(self) -> dict[str, float]:
+        return spinning_pairs(lateral_friction=self.factors.lateral_friction,
+                              spinning_friction=self.factors.spinning_friction)
+
+    def SetFactors(self, root_context) -> None:
+        """Writes mass and inertia, spinning friction and the start pose into a Context.
+
+        Args:
+            root_context: the Context of the diagram holding this scene (or its own).
+        """
+        f = self.factors
+        plant_context = self.plant.GetMyMutableContextFromRoot(root_context)
+        self.cube_body.SetSpatialInertiaInBodyFrame(
+            plant_context, SpatialInertia.SolidBoxWithMass(f.mass, f.size, f.size, f.size))
+        if isinstance(self.spinning_friction, SpinningFriction):
+            pairs = self._SpinningPairs()
+            self.spinning_friction.SetParameters(
+                self.spinning_friction.GetMyMutableContextFromRoot(root_context),
+                mu_stage=pairs["cube_stage"], mu_finger=pairs["cube_finger"],
+                inertia=f.mass * f.size**2 / 6.0)
+        self.plant.SetPositions(plant_context, self.robot, START_POSITIONS)
+        self.plant.SetFreeBodyPose(
+            plant_context, self.cube_body, RigidTransform([0.0, 0.0, start_height(f.size)]))
+
+
+def add_cube_scene(builder, factors: Factors, config: SceneConfig | None = None, *,
+                   name: str = "cube_scene") -> CubeScene:
+    """Adds one variation's :class:`CubeScene` to ``builder`` and returns it.
+
+    Connect by name, e.g. ``builder.Connect(source.get_output_port(),
+    scene.GetInputPort("joint_targets"))``; after building, call
+    ``scene.SetFactors(root_context)`` on every new Context.
+    """
+    scene = builder.AddSystem(CubeScene(factors, config))
+    scene.set_name(name)
+    return scene
+
