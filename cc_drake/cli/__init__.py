@@ -11,7 +11,7 @@ import argparse
 import importlib
 import sys
 
-_COMMANDS = ("experiment", "bench", "dag", "diagram", "replay")
+_COMMANDS = ("experiment", "bench", "dag", "diagram", "replay", "fidelity", "estimate", "report")
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,137 @@
+"""The fidelity benchmark: a recording's plans and factor sets run on our scene, compared.
+
+:func:`replay_recording` runs every plan of a recording under every factor set on our
+Drake scene and returns our episodes as a recording of the same format;
+:func:`run_fidelity` compares them (:mod:`cc_drake.fidelity.metrics`) and writes a
+results folder: ``fidelity.json`` (every figure and target), ``fidelity.md`` (a
+table per factor set), ``ours.npz`` (our episodes, in the recording's format) and
+``plots/`` (joint traces and cube paths, original beside ours, for a few plans).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from pathlib import Path
+
+import numpy as np
+
+from cc_drake.episode import CUBE_POSITION, CUBE_QUATERNION
+from cc_drake.fidelity.metrics import JOINT_TYPES, fidelity_figures
+from cc_drake.fidelity.recording import Recording, load_recording
+
+
+@dataclasses.dataclass(frozen=True)
+class FidelityReport:
+    """A finished fidelity run: our episodes, the figures and where they were written."""
+
+    ours: Recording
+    figures: dict
+    out: Path | None
+
+
+def replay_recording(recording: Recording, *, config=None, backend: str = "serial",
+                     workers: int | None = None) -> tuple[Recording, np.ndarray]:
+    """Our episodes of ``recording``'s plans under its factor sets.
+
+    Returns:
+        ``(ours, failed)``: a :class:`Recording` (no ``tips``), and (F, P) bool.
+    """
+    from cc_drake.rollout import RolloutEngine
+
+    with RolloutEngine(recording.factor_sets, backend=backend, workers=workers,
+                       config=config) as engine:
+        results = engine.run(recording.plans)
+    cube = np.stack([r.cube_states for r in results], axis=1)  # (F, P, T, 13)
+    robot = np.stack([r.robot_states for r in results], axis=1)  # (F, P, T, 18)
+    failed = np.stack([r.failed for r in results], axis=1)
+    quaternion_wxyz = cube[..., CUBE_QUATERNION]
+    ours = Recording(
+        plans=recording.plans, factor_sets=recording.factor_sets,
+        cube_position=cube[..., CUBE_POSITION],
+        cube_quaternion_xyzw=np.concatenate([quaternion_wxyz[..., 1:], quaternion_wxyz[..., :1]],
+                                            axis=-1),
+        q=robot[..., :9], v=robot[..., 9:], source="cc-drake",
+    )
+    return ours, failed
+
+
+def run_fidelity(*, recording: str | Path | Recording | None = None, out: str | Path | None = None,
+                 config=None, sets=None, plans=None, backend: str = "serial",
+                 workers: int | None = None, plot_plans: int = 3) -> FidelityReport:
+    """Runs the fidelity benchmark and (with ``out``) writes its folder.
+
+    Args:
+        recording: a :class:`Recording` or a path (``None``: the shared recording).
+        out: the results folder, created if needed; ``None`` writes nothing.
+        config: the :class:`cc_drake.scene.SceneConfig` to run (``None``: defaults).
+        sets, plans: indices of the factor sets and plans to run (``None``: all).
+        backend, workers: as for :class:`cc_drake.rollout.RolloutEngine`.
+        plot_plans: how many plans get joint-trace and path plots per factor set.
+    """
+    if not isinstance(recording, Recording):
+        recording = load_recording(recording)
+    if sets is not None or plans is not None:
+        recording = recording.select(sets=sets, plans=plans)
+    out = None if out is None else Path(out)
+    if out is not None:
+        out.mkdir(parents=True, exist_ok=True)
+    start = time.perf_counter()
+    ours, failed = replay_recording(recording, config=config, backend=backend, workers=workers)
+    seconds = time.perf_counter() - start
+    figures = fidelity_figures(ours, recording, failed=failed)
+    figures["recording"] = recording.source
+    figures["episodes"] = int(failed.size)
+    figures["seconds"] = seconds
+    figures["failures"] = [
+        {"set": int(i), "plan": int(j)} for i, j in np.argwhere(failed)
+    ]
+    if out is not None:
+        from cc_drake.experiment.files import write_json_atomic, write_text_atomic
+        from cc_drake.fidelity.plots import write_fidelity_plots
+
+        write_json_atomic(out / "fidelity.json", figures)
+        write_text_atomic(out / "fidelity.md", format_fidelity(figures))
+        ours.save(out / "ours.npz")
+        write_fidelity_plots(ours, recording, out / "plots", plans_per_set=plot_plans)
+    return FidelityReport(ours=ours, figures=figures, out=out)
+
+
+def _SetName(factors: dict) -> str:
+    from cc_drake.fidelity.recording import ORIGINAL_DEFAULTS
+
+    changed = [f"{k} {v:g}" for k, v in factors.items() if not np.isclose(v, ORIGINAL_DEFAULTS[k])]
+    return ", ".join(changed) or "defaults"
+
+
+def format_fidelity(figures: dict) -> str:
+    """The figures as Markdown: one row per factor set, then the separations and targets."""
+    lines = [f"# Fidelity against `{figures.get('recording', '?')}`", "",
+             "| factor set | joint RMS up/mid/low (rad) | speed ratio up/mid/low | "
+             "moved > 1 cm ours / orig | median max disp. ours / orig (mm) | Spearman disp. | "
+             "median final yaw ours / orig (rad) |",
+             "|---|---|---|---|---|---|---|"]
+    for s in figures["sets"]:
+        rms = "/".join(f"{s['joint_rms'][t]:.3f}" for t in JOINT_TYPES)
+        ratio = ("/".join(f"{s['max_joint_speed']['ratio'][t]:.2f}" for t in JOINT_TYPES)
+                 if "max_joint_speed" in s else "-")
+        moved, disp = s["moved_fraction"], s["median_max_displacement"]
+        lines.append(
+            f"| {_SetName(s['factors'])} | {rms} | {ratio} | {moved['ours']:.2f} / "
+            f"{moved['original']:.2f} | {1e3 * disp['ours']:.1f} / {1e3 * disp['original']:.1f} "
+            f"| {s['displacement_spearman']:.2f} | {s['median_final_yaw']['ours']:.3f} / "
+            f"{s['median_final_yaw']['original']:.3f} |")
+    if figures["separations"]:
+        lines += ["", "| separation by | sets | median ours / orig (mm) | Spearman |",
+                  "|---|---|---|---|"]
+        for name, sep in figures["separations"].items():
+            lines.append(f"| {name} {sep['values'][0]:g} vs {sep['values'][1]:g} | "
+                         f"{sep['sets'][0]}, {sep['sets'][1]} | {1e3 * sep['median_ours']:.1f} / "
+                         f"{1e3 * sep['median_original']:.1f} | {sep['spearman']:.2f} |")
+    lines += ["", "| target | worst | limit | met |", "|---|---|---|---|"]
+    for name, target in figures["targets"].items():
+        lines.append(f"| {name} | {target['worst']:.3g} | {target['limit']} | "
+                     f"{'yes' if target['passed'] else '**no**'} |")
+    lines += ["", f"{figures.get('episodes', '?')} episodes, {figures['failed_episodes']} failed, "
+              f"{figures.get('seconds', float('nan')):.1f} s."]
+    return "\n".join(lines) + "\n"
