@@ -97,8 +97,25 @@ def _throughput(plans, *, backend: str, workers: int, num_variations: int) -> di
         "seconds": seconds,
         "episodes_per_second": episodes / seconds,
         "memory_mb_per_variation": (rss_after - rss_before) / num_variations
-        if backend != "processes" else float("nan"),
+        if backend not in ("processes", "ray") else float("nan"),
     }
+
+
+def _ray_throughput(plans, *, workers: int, num_variations: int) -> dict | None:
+    """The "ray" backend's row (a local Ray of ``workers`` CPUs started for it, its start
+    time apart), or None without Ray installed."""
+    import importlib.util
+
+    if importlib.util.find_spec("ray") is None:
+        return None
+    from cc_drake.distributed import RaySession
+
+    start = time.perf_counter()
+    with RaySession(num_cpus=workers):
+        ray_start = time.perf_counter() - start
+        run = _throughput(plans, backend="ray", workers=workers, num_variations=num_variations)
+    run["ray_start_seconds"] = ray_start
+    return run
 
 
 def run_rollout_bench(*, plans: int = 6, variations: int = 8, seed: int = 0) -> dict:
@@ -118,9 +135,26 @@ def run_rollout_bench(*, plans: int = 6, variations: int = 8, seed: int = 0) -> 
     runs = [one]
     for backend in ("threads", "processes"):
         runs.append(_throughput(plan_batch, backend=backend, workers=2, num_variations=variations))
+    ray_run = _ray_throughput(plan_batch, workers=2, num_variations=variations)
+    if ray_run is not None:
+        runs.append(ray_run)
     for run in runs:
         run["speed_up"] = run["episodes_per_second"] / one["episodes_per_second"]
     return {"single_core": single, "throughput": runs, "cpu_count": os.cpu_count()}
+
+
+RAY_TARGET = 0.9
+"""Episodes per second of the "ray" backend over "processes", both at 2 workers (issue 13)."""
+
+
+def _ray_lines(runs: list[dict]) -> list[str]:
+    by_backend = {run["backend"]: run for run in runs}
+    if "ray" not in by_backend:
+        return ["  ray: not installed (pip install 'cc-drake[ray]')"]
+    ray, processes = by_backend["ray"], by_backend["processes"]
+    ratio = ray["episodes_per_second"] / processes["episodes_per_second"]
+    return [f"  ray over processes at {ray['workers']} workers: {ratio:.2f}x (target >= "
+            f"{RAY_TARGET}x); starting Ray took {ray['ray_start_seconds']:.1f} s (not counted)"]
 
 
 def format_rollout_bench(result: dict) -> str:
@@ -147,4 +181,5 @@ def format_rollout_bench(result: dict) -> str:
         )
     lines.append(f"  target: >= {SCALING_TARGET}x with 2 workers over 1 "
                  f"({result['cpu_count']} CPUs here)")
+    lines.extend(_ray_lines(result["throughput"]))
     return "\n".join(lines)

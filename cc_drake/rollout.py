@@ -17,6 +17,17 @@ Backends:
 - ``"processes"``: one spawned process per worker, each building its own
   diagrams (they can not be pickled); plans go in and arrays come out
   through pipes.
+- ``"ray"``: one Ray actor per worker (:mod:`cc_drake.distributed`), on this
+  machine or on a cluster; needs ``pip install 'cc-drake[ray]'``. Ray is
+  imported only for this backend; without a running Ray the engine starts a
+  local one (``ray.init(address=...)`` first to use a cluster).
+
+A worker whose process dies (a "processes" worker or a Ray actor: killed, out of
+memory, its node lost) is restarted, its variations rebuilt and its part of the
+call rerun (episodes are deterministic, so the result is the same), with a
+``RuntimeWarning`` naming the worker and how it died. After
+:data:`MAX_DEATHS_IN_A_ROW` deaths of the same worker without a good call in
+between, :class:`RolloutWorkerError` says which variations' worker keeps dying.
 
 A failed episode (solver error, NaN state, cube through the table or out of
 the arena) is reported in :attr:`RolloutResult.failures` with its reason, its
@@ -26,18 +37,25 @@ trajectory is all NaN, and the other episodes are unaffected.
 from __future__ import annotations
 
 import dataclasses
+import importlib.util
 import multiprocessing
 import os
-import threading
-from collections.abc import Sequence
+import warnings
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
 from cc_drake.factors import Factors
+from cc_drake.rollout_workers import LocalWorker, ProcessWorker, WorkerDied
 from cc_drake.systems.plan_source import ACTION_DIM, HORIZON, NUM_FRAMES, validate_plan
 
-BACKENDS = ("serial", "threads", "processes")
+BACKENDS = ("serial", "threads", "processes", "ray")
+MAX_DEATHS_IN_A_ROW = 3
+"""Deaths of one worker, with no good call in between, before the engine gives up."""
+
+
+class RolloutWorkerError(RuntimeError):
+    """A worker died :data:`MAX_DEATHS_IN_A_ROW` times in a row."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -114,6 +132,10 @@ def _validate_factor_sets(factor_sets) -> tuple[Factors, ...]:
 def _validate_backend(backend: str, workers: int | None) -> int:
     if backend not in BACKENDS:
         raise ValueError(f"backend: {backend!r} is unknown; choose one of {list(BACKENDS)}")
+    if backend == "ray" and importlib.util.find_spec("ray") is None:
+        from cc_drake.distributed import RAY_MISSING
+
+        raise ValueError(f"backend 'ray': {RAY_MISSING}")
     if workers is None:
         return 1 if backend == "serial" else max(1, os.cpu_count() or 1)
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
@@ -123,94 +145,12 @@ def _validate_backend(backend: str, workers: int | None) -> int:
     return workers
 
 
-class _Shard:
-    """The variations one worker owns, built lazily, and their episodes."""
-
-    def __init__(self, factor_sets: Sequence[Factors], config):
-        self._factor_sets = list(factor_sets)
-        self._config = config
-        self._variations = None
-
-    def _Variations(self):
-        if self._variations is None:
-            from cc_drake.scene import Variation
-
-            self._variations = [Variation(f, self._config) for f in self._factor_sets]
-        return self._variations
-
-    def warm_up(self) -> int:
-        return len(self._Variations())
-
-    def run(self, plans: np.ndarray) -> list[list]:
-        """Episodes [plan][variation] of this shard."""
-        variations = self._Variations()
-        return [[variation.run(plan) for variation in variations] for plan in plans]
-
-    def begin(self) -> None:
-        for variation in self._Variations():
-            variation.begin()
-
-    def step_knot(self, knot: int, action: np.ndarray) -> np.ndarray:
-        """Steps every variation through one knot; returns their cube states (n, 13)."""
-        states = []
-        for variation in self._Variations():
-            variation.step_knot(knot, action)
-            states.append(variation.current_cube_state())
-        return np.array(states)
-
-    def episodes(self) -> list:
-        return [variation.episode() for variation in self._Variations()]
-
-
-def _ProcessMain(connection, factor_sets, config) -> None:
-    """A worker process: builds its shard, then serves (method, args) requests."""
-    shard = _Shard(factor_sets, config)
-    while True:
-        request = connection.recv()
-        if request is None:
-            break
-        method, args = request
-        try:
-            connection.send(("ok", getattr(shard, method)(*args)))
-        except Exception as error:  # noqa: BLE001 (sent back and raised in the parent)
-            connection.send(("error", f"{type(error).__name__}: {error}"))
-    connection.close()
-
-
-class _ProcessWorker:
-    def __init__(self, context, factor_sets, config):
-        self._connection, child = context.Pipe()
-        self._process = context.Process(
-            target=_ProcessMain, args=(child, list(factor_sets), config), daemon=True
-        )
-        self._process.start()
-        child.close()
-        self._lock = threading.Lock()
-
-    def call(self, method: str, *args):
-        with self._lock:
-            self._connection.send((method, args))
-            status, value = self._connection.recv()
-        if status != "ok":
-            raise RuntimeError(f"rollout worker process failed: {value}")
-        return value
-
-    def close(self) -> None:
-        try:
-            self._connection.send(None)
-        except (BrokenPipeError, OSError):
-            pass
-        self._process.join(timeout=10)
-        if self._process.is_alive():
-            self._process.terminate()
-
-
 class RolloutEngine:
     """Persistent workers holding one diagram per factor variation.
 
     Args:
         factor_sets: the N variations (``cc_drake.Factors``), in result order.
-        backend: ``"serial"``, ``"threads"`` or ``"processes"``.
+        backend: ``"serial"``, ``"threads"``, ``"processes"`` or ``"ray"``.
         workers: number of workers (default: 1 for serial, else the CPU count).
         config: a :class:`cc_drake.scene.SceneConfig`, or ``None`` for defaults.
 
@@ -222,13 +162,17 @@ class RolloutEngine:
         self.factor_sets = _validate_factor_sets(factor_sets)
         self.backend = backend
         self.workers = min(_validate_backend(backend, workers), len(self.factor_sets))
+        self._config = config
         self._owner = [i % self.workers for i in range(len(self.factor_sets))]
-        shards = [self.factor_sets[w :: self.workers] for w in range(self.workers)]
-        if backend == "processes":
-            context = multiprocessing.get_context("spawn")
-            self._workers = [_ProcessWorker(context, s, config) for s in shards]
-        else:
-            self._workers = [_Shard(s, config) for s in shards]
+        self._context = multiprocessing.get_context("spawn") if backend == "processes" else None
+        if backend == "ray":
+            from cc_drake.distributed.actors import check_ray_capacity
+
+            check_ray_capacity(self.workers)
+        self._workers = [self._NewWorker(w) for w in range(self.workers)]
+        self._deaths = [0] * self.workers
+        self._replay = [False] * self.workers
+        self._knot_calls: list[tuple[str, tuple]] = []  # since begin(), replayed on restart
         self._pool = ThreadPoolExecutor(self.workers) if self.workers > 1 else None
         self._closed = False
         self._Map("warm_up")
@@ -248,21 +192,69 @@ class RolloutEngine:
         self._closed = True
         if self._pool is not None:
             self._pool.shutdown()
+        for worker in self._workers:
+            worker.close()
+
+    def variations_of(self, worker: int) -> list[int]:
+        """The indices (into ``factor_sets``) of the variations ``worker`` owns."""
+        return list(range(worker, len(self.factor_sets), self.workers))
+
+    def _NewWorker(self, index: int):
+        shard = [self.factor_sets[i] for i in self.variations_of(index)]
         if self.backend == "processes":
-            for worker in self._workers:
-                worker.close()
+            return ProcessWorker(shard, self._config, context=self._context)
+        if self.backend == "ray":
+            from cc_drake.distributed.actors import RayWorker
+
+            return RayWorker(shard, self._config)
+        return LocalWorker(shard, self._config)
+
+    def _Call(self, index: int, method: str, args: tuple):
+        """``method(*args)`` on worker ``index``, restarting it while it dies."""
+        while True:
+            try:
+                if self._replay[index]:  # a restarted worker: redo the knots so far
+                    for past_method, past_args in self._knot_calls:
+                        self._workers[index].call(past_method, *past_args)
+                    self._replay[index] = False
+                value = self._workers[index].call(method, *args)
+            except WorkerDied as death:
+                self._Restart(index, death.how)
+                continue
+            self._deaths[index] = 0
+            return value
+
+    def _Restart(self, index: int, how: str) -> None:
+        """Replace dead worker ``index`` by a new one (its variations are rebuilt lazily)."""
+        old = self._workers[index]
+        self._deaths[index] += 1
+        variations = self.variations_of(index)
+        shown = ", ".join(str(i) for i in variations[:8]) + (", ..." if len(variations) > 8 else "")
+        if self._deaths[index] >= MAX_DEATHS_IN_A_ROW:
+            raise RolloutWorkerError(
+                f"rollout worker {index} ({self.backend} backend, {old.where}), which owns "
+                f"variations [{shown}] of {len(self)} (first: {self.factor_sets[variations[0]]}), "
+                f"died {self._deaths[index]} times in a row, the last time {how}; a process "
+                "killed again and again is often the out-of-memory killer (see dmesg) or a "
+                "crash in the simulation of one of these variations"
+            )
+        warnings.warn(
+            f"rollout worker {index} ({self.backend} backend, {old.where}) {how}; restarting "
+            f"it, rebuilding its {len(variations)} variations [{shown}] and rerunning its part "
+            "of the call", RuntimeWarning, stacklevel=4,
+        )
+        old.close()
+        self._workers[index] = self._NewWorker(index)
+        self._replay[index] = bool(self._knot_calls)
 
     def _Map(self, method: str, *args) -> list:
         """Calls ``method(*args)`` on every worker (in parallel); results in worker order."""
         if self._closed:
             raise RuntimeError("RolloutEngine is closed")
-        if self.backend == "processes":
-            calls = [lambda w=w: w.call(method, *args) for w in self._workers]
-        else:
-            calls = [lambda w=w: getattr(w, method)(*args) for w in self._workers]
+        indices = range(self.workers)
         if self._pool is None:
-            return [call() for call in calls]
-        return list(self._pool.map(lambda call: call(), calls))
+            return [self._Call(index, method, args) for index in indices]
+        return list(self._pool.map(lambda index: self._Call(index, method, args), indices))
 
     def _Gather(self, per_worker: list[list]) -> list:
         """Per-worker lists (in shard order) -> one list in variation order."""
@@ -282,6 +274,7 @@ class RolloutEngine:
             P results, each over the N variations in ``factor_sets`` order.
         """
         plans = validate_plans(plans)
+        self._knot_calls = []
         per_worker = self._Map("run", plans)
         results = []
         for p in range(len(plans)):
@@ -291,7 +284,9 @@ class RolloutEngine:
 
     def begin(self) -> None:
         """Starts a knot-by-knot episode on every variation (for RL)."""
+        self._knot_calls = []
         self._Map("begin")
+        self._knot_calls.append(("begin", ()))
 
     def step_knot(self, knot: int, action) -> np.ndarray:
         """Applies one 9-D action in [-1, 1] to every variation for knot ``knot``.
@@ -307,6 +302,7 @@ class RolloutEngine:
         if np.any(np.abs(action) > 1.0):
             raise ValueError(f"action: {action.tolist()} has entries outside [-1, 1]")
         per_worker = self._Map("step_knot", int(knot), action)
+        self._knot_calls.append(("step_knot", (int(knot), action)))
         return np.array(self._Gather([list(states) for states in per_worker]))
 
     def episodes(self) -> RolloutResult:

@@ -20,3 +20,17 @@ def hold_plan() -> np.ndarray:
 
     action = 2.0 * (START_POSITIONS - JOINT_LOW) / (JOINT_HIGH - JOINT_LOW) - 1.0
     return np.tile(action, (6, 1))
+
+
+@pytest.fixture(scope="session")
+def local_ray():
+    """A private local Ray (2 CPUs, no dashboard) for this test process (each xdist
+    worker gets its own), shut down at the end of the session; skipped without Ray."""
+    ray = pytest.importorskip("ray")
+    started = not ray.is_initialized()
+    if started:
+        ray.init(address="local", num_cpus=2, include_dashboard=False,
+                 logging_level="WARNING", log_to_driver=False)
+    yield ray
+    if started:
+        ray.shutdown()

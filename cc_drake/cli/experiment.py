@@ -5,6 +5,7 @@ Examples::
     cc-drake experiment rq1 --factor mass --profile quick --out results/demo
     cc-drake experiment rq1 --planner cem --profile default --seeds 3
     cc-drake experiment rq4 --factor size --profile paper --backend processes
+    cc-drake experiment rq2 --profile paper --executor ray --address auto
 
 Rerunning the same command with the same ``--out`` resumes an interrupted run; finished
 cells and seeds are skipped. ``experiments/rq1.py`` ... ``rq5.py`` are the same command
@@ -48,11 +49,24 @@ def add_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", type=Path, default=None,
                         help="results folder (default: results/<rq>_<planner>_<profile>"
                         "[_<factor>])")
+    add_execution_options(parser, quiet_help="no progress bar, no table")
+    parser.add_argument("--executor", default="local", choices=("local", "ray"),
+                        help="local (default): cells one after another here; ray: cells x "
+                        "seeds as Ray tasks, on this machine or a cluster (docs/scale.md)")
+    parser.add_argument("--address", default=None,
+                        help="with --executor ray: auto or HOST:PORT of a running Ray cluster "
+                        "(default: start Ray on this machine)")
+    parser.add_argument("--cpus-per-cell", type=int, default=None,
+                        help="with --executor ray: CPUs (rollout workers) per cell (default 1)")
+
+
+def add_execution_options(parser: argparse.ArgumentParser, *, quiet_help: str) -> None:
+    """--backend, --workers, --quiet: how the rollout engine runs (also for estimate)."""
     parser.add_argument("--backend", default="threads",
-                        help="rollout backend: threads (default), processes or serial")
+                        help="rollout backend: threads (default), processes, serial or ray")
     parser.add_argument("--workers", type=int, default=None,
                         help="rollout workers (default 2; 1 for serial)")
-    parser.add_argument("--quiet", action="store_true", help="no progress bar, no table")
+    parser.add_argument("--quiet", action="store_true", help=quiet_help)
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -82,7 +96,9 @@ def run(args: argparse.Namespace) -> int:
         out = Path("results") / f"{config.rq}_{config.planner}_{config.profile}{suffix}"
     try:
         report = run_experiment(config=config, out=out, backend=args.backend,
-                                workers=args.workers, quiet=args.quiet)
+                                workers=args.workers, quiet=args.quiet,
+                                executor=args.executor, address=args.address,
+                                cpus_per_cell=args.cpus_per_cell)
     except KeyboardInterrupt:
         print(f"\ninterrupted: every finished iteration is saved in {out}; rerun the same "
               "command to resume", file=sys.stderr)

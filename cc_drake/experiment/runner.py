@@ -20,6 +20,7 @@ folder holding another config, and every existing checkpoint. A finished seed (i
 from __future__ import annotations
 
 import dataclasses
+import functools
 import os
 import sys
 import time
@@ -84,34 +85,51 @@ def run_experiment(
     backend: str = "threads",
     workers: int | None = None,
     quiet: bool = False,
+    executor: str = "local",
+    address: str | None = None,
+    cpus_per_cell: int | None = None,
 ) -> ExperimentReport:
     """Run (or resume) an experiment into the folder ``out``.
 
     backend, workers: how the rollout engine runs (results do not depend on them);
-    workers defaults to 2 (1 for "serial"). quiet: no progress bars or messages.
+    workers defaults to 2 (1 for "serial"; ``cpus_per_cell`` with the ray executor).
+    quiet: no progress bars or messages. executor: "local" (the cells one after another
+    here) or "ray" (cells x seeds as Ray tasks of ``cpus_per_cell`` CPUs, default 1, on
+    the cluster at ``address`` or a local Ray; see :mod:`cc_drake.experiment.executor`).
     Raises ValueError / PermissionError before any simulation on bad input.
     """
+    from cc_drake.experiment.executor import make_executor
+
+    runner = make_executor(executor, address=address, cpus_per_cell=cpus_per_cell,
+                           backend=backend, quiet=quiet)
+    if executor == "ray" and workers is None and backend != "serial":
+        workers = runner.cpus_per_cell
     workers = _check_execution(backend, workers)
     planner = make_planner(config)
     out = _prepare_folder(Path(out), config)
     items = work_items(config, out)
     for item in items:
         _check_existing(item, planner)
-    write_text_atomic(out / "config.yaml", yaml.safe_dump(config.to_dict(), sort_keys=False))
-    _write_versions(out)
-    rows, table = [], ""
-    for item in items:
-        row = _finished_row(item)
-        if row is None:
-            row = _run_item(item, config=config, planner=planner, backend=backend,
-                            workers=workers, quiet=quiet)
-        elif not quiet:
-            print(f"{item.cell} seed {item.seed}: already done (F1 {row['c']:.2f}, "
-                  f"S {row['s']:.3f})", file=sys.stderr)
-        rows.append(row)
-        table = write_results(out, rows, rq=config.rq)
+    with runner:
+        write_text_atomic(out / "config.yaml", yaml.safe_dump(config.to_dict(), sort_keys=False))
+        _write_versions(out)
+        rows = {index: _finished_row(item) for index, item in enumerate(items)}
+        for index, row in rows.items():
+            if row is not None and not quiet:
+                print(f"{items[index].cell} seed {items[index].seed}: already done (F1 "
+                      f"{row['c']:.2f}, S {row['s']:.3f})", file=sys.stderr)
+        todo = [index for index, row in rows.items() if row is None]
+        run_item = functools.partial(_run_item, config=config, planner=planner,
+                                     backend=backend, workers=workers)
+        done = [r for r in rows.values() if r is not None]
+        table = write_results(out, done, rq=config.rq) if done else ""
+        for position, row in runner.map([items[index] for index in todo], run_item):
+            rows[todo[position]] = row
+            table = write_results(out, [r for r in rows.values() if r is not None],
+                                  rq=config.rq)
     _write_plots(out, quiet=quiet)
-    return ExperimentReport(out=out, rows=rows, table=table)
+    return ExperimentReport(out=out, rows=[rows[index] for index in range(len(items))],
+                            table=table)
 
 
 def _write_plots(out: Path, *, quiet: bool) -> None:
@@ -239,8 +257,9 @@ def _progress(item: WorkItem, planner: Planner, store: CheckpointStore, quiet: b
 
 
 def _run_item(item: WorkItem, *, config: ExperimentConfig, planner: Planner, backend: str,
-              workers: int, quiet: bool) -> dict[str, Any]:
-    """Search one cell and seed, then score its best plan on the test set."""
+              workers: int, quiet: bool, on_iteration=None) -> dict[str, Any]:
+    """Search one cell and seed, then score its best plan on the test set.
+    on_iteration(row): called after each iteration's checkpoint (by the Ray executor)."""
     from cc_drake.experiment.objective import PlanObjective
     from cc_drake.experiment.protocol import SearchProblem
     from cc_drake.rollout import RolloutEngine
@@ -265,7 +284,13 @@ def _run_item(item: WorkItem, *, config: ExperimentConfig, planner: Planner, bac
         problem = SearchProblem(objective=objective, engine=engine, scorer=scorer,
                                 fit=sets.fit, eval=sets.eval, seed=item.planner_seed,
                                 cell=item.cell)
-        bar, callback = _progress(item, planner, store, quiet)
+        bar, progress = _progress(item, planner, store, quiet)
+
+        def callback(row: IterationRow) -> None:
+            progress(row)
+            if on_iteration is not None:
+                on_iteration(row)
+
         with bar:
             outcome = planner.search(problem, checkpoint=store, callback=callback)
         best_plan = np.asarray(outcome.best_plan, dtype=float)
