@@ -100,9 +100,13 @@ def test_factors_reach_the_context_and_the_model():
     assert variation.cube_body.get_mass(plant_context) == pytest.approx(0.1)
     assert variation.plant.gravity_field().gravity_vector()[2] == pytest.approx(-3.0)
     assert "0.06 0.06 0.06" in cube_model_text(size=0.06)
-    spin_context = variation.spinning_friction.GetMyContextFromRoot(variation.context)
+    spin = variation.spinning_friction  # the default, C++ table model: built-in values
+    assert spin.mu_spin == pytest.approx(0.5 * 0.2)  # Bullet: the cube's 0.2 x the partner's 0.5
+    assert spin.inertia == pytest.approx(0.1 * 0.06**2 / 6)
+    per_contact = Variation(factors, SceneConfig(spinning_model="per_contact"))
+    spin_context = per_contact.spinning_friction.GetMyContextFromRoot(per_contact.context)
     mu_stage, mu_finger, inertia = spin_context.get_numeric_parameter(0).value()
-    assert mu_stage == pytest.approx(0.5 * 0.2)  # Bullet: the cube's 0.2 x the partner's 0.5
+    assert mu_stage == pytest.approx(0.5 * 0.2)
     assert mu_finger == pytest.approx(0.5 * 0.2)
     assert inertia == pytest.approx(0.1 * 0.06**2 / 6)
 
@@ -129,3 +133,14 @@ def test_reset_gives_the_same_episode_again(push_plan, hold_plan):
 def test_scene_config_rejects_a_step_that_does_not_divide_the_frame():
     with pytest.raises(ValueError, match="must divide"):
         SceneConfig(plant=MultibodyPlantConfig(time_step=0.003))
+
+
+def test_scene_config_rejects_unknown_models():
+    with pytest.raises(ValueError, match="spinning_model = 'bullet' is unknown"):
+        SceneConfig(spinning_model="bullet")
+    with pytest.raises(ValueError, match="link_drag = 'viscous' is unknown"):
+        SceneConfig(link_drag="viscous")
+
+
+def test_the_default_step_is_the_time_step_studys_choice():
+    assert SceneConfig().plant.time_step == pytest.approx(0.002)  # docs/time_step_study.md

@@ -16,7 +16,7 @@ SPINNING_MODELS = ("table", "per_contact")
 def default_plant_config() -> MultibodyPlantConfig:
     """The plant settings chosen by the time-step study (docs/time_step_study.md)."""
     return MultibodyPlantConfig(
-        time_step=FRAME_PERIOD,
+        time_step=FRAME_PERIOD / 2,
         contact_model="hydroelastic_with_fallback",
         discrete_contact_approximation="lagged",
     )

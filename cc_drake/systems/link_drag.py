@@ -75,5 +75,5 @@ class LinkDrag(LeafSystem):
             v = V_WBo.translational() + np.cross(w, p_BoBcm_W)
             torque = -(R_WB @ (I_Bcm_B @ (R_WB.T @ w))) * d * (1.0 + np.linalg.norm(w))
             force = -mass * v * d * (1.0 + np.linalg.norm(v))
-            body.AddInForce(plant_context, p_BoBcm_B, SpatialForce(torque, force), world, forces)
+            body.AddInForce(plant_context, p_BoBcm_W, SpatialForce(torque, force), world, forces)
         output.SetFromVector(plant.CalcGeneralizedForces(plant_context, forces))

@@ -66,6 +66,7 @@ class TableSpinningFriction(Diagram):
 
     def __init__(self, plant, cube_body, *, mu_spin: float, inertia: float):
         super().__init__()
+        self.mu_spin, self.inertia = float(mu_spin), float(inertia)
         size = CUBE_STATE_SIZE + 6
         # [x; -x; mu · f_z] with x = k·w_z + tau_z, the torque that would stop the spin
         # within this step against the other contact torques (those of the last step).

@@ -39,7 +39,7 @@ class TorqueLawGains:
     kd: tuple[float, float, float] = (0.1, 0.3, 0.001)
     kd_safety: tuple[float, float, float] = (0.08, 0.08, 0.04)
     max_torque: float = 0.36
-    link_drag: tuple[float, float, float] = (0.0049, 0.0039, 0.00065)
+    link_drag: tuple[float, float, float] = (0.0048, 0.0039, 0.0007)
     """Bullet's link damping as a joint damping (N·m·s/rad), added after the clips."""
 
 

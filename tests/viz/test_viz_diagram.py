@@ -35,13 +35,14 @@ INSIDE = {
     "plant": "MultibodyPlant",
     "scene_graph": "SceneGraph",
     "torque_law": "cc_drake.systems.torque_law.FingerTorqueLaw",
-    "spinning_friction": "cc_drake.systems.spinning_friction.SpinningFriction",
+    "spinning_friction": "cc_drake.systems.table_spinning_friction.TableSpinningFriction",
 }
 
 INSIDE_WIRES = {
     ("torque_law", "torque", "plant", "trifinger_actuation"),
     ("plant", "trifinger_state", "torque_law", "robot_state"),
-    ("plant", "contact_results", "spinning_friction", "contact_results"),
+    ("plant", "cube_state", "spinning_friction", "cube_state"),
+    ("plant", "cube_generalized_contact_forces", "spinning_friction", "contact_force"),
     ("spinning_friction", "generalized_force", "plant", "applied_generalized_force"),
 }
 """Inside the scene (depth 2)."""
