@@ -232,6 +232,11 @@ class Scorer:
         np.fill_diagonal(distance, 0.0)
         return distance
 
+    def prepare(self, trajectories) -> np.ndarray:
+        """Trajectories (N, T, d) as this scorer compares them (rounded, downsampled):
+        for a q_M kept to assign new trajectories later (cc_drake.estimation)."""
+        return self._prepared(np.asarray(trajectories, dtype=np.float64))
+
     def _prepared(self, x: np.ndarray) -> np.ndarray:
         """Rounded to the resolution grid, then downsampled."""
         if self.resolution > 0.0:
