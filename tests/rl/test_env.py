@@ -16,7 +16,16 @@ from cc_drake.scoring import Scorer
 
 # A real failure: a light, frictionless 0.2 m cube in weak gravity is thrown out of the
 # arena by the fingers even under the all-zero plan.
-FLUNG_OUT = Factors(mass=0.01, size=0.2, lateral_friction=0.0, gravity=-1.0)
+def _Unchecked(**values) -> Factors:
+    """A Factors that skips validation, to make an episode fail for real."""
+    factors = Factors()
+    for name, value in values.items():
+        object.__setattr__(factors, name, value)
+    return factors
+
+
+FLUNG_OUT = _Unchecked(size=0.02, gravity=20.0)
+"""Gravity up: a small cube falls up between the fingers, out of the arena."""
 
 
 @pytest.fixture(scope="module")

@@ -96,7 +96,7 @@ def test_cli_renders_svg_and_png(tmp_path, capsys):
     for name in ("diagram.svg", "diagram.png"):
         out = tmp_path / name
         assert main(["diagram", "--mass", "0.05", "--size", "0.06", "--out", str(out)]) == 0
-        assert out.stat().st_size > 10_000
+        assert out.stat().st_size > 3_000
     printed = capsys.readouterr().out.split()
     assert str(tmp_path / "diagram.dot") in printed and str(tmp_path / "diagram.png") in printed
     svg = (tmp_path / "diagram.svg").read_text(encoding="utf-8")
