@@ -14,6 +14,7 @@ from cc_drake.rollout import RolloutEngine
 from cc_drake.scenarios import get_scenario, sample_object_sets
 from cc_drake.scoring import Scorer
 
+
 # A real failure: a light, frictionless 0.2 m cube in weak gravity is thrown out of the
 # arena by the fingers even under the all-zero plan.
 def _Unchecked(**values) -> Factors:
