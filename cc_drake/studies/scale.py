@@ -1,7 +1,7 @@
 """Measures for ``docs/scale.md``: Ray against processes, cells on a Ray cluster, and a
 projection of the paper's programme.
 
-``python -m cc_drake.distributed.bench [--json docs/scale.json]`` runs:
+``python -m cc_drake.studies.scale [--json docs/scale.json]`` runs:
 
 1. :func:`side_by_side`: the "processes" and "ray" backends at 2 workers, both engines
    alive, their batches interleaved, so both see the same (shared, noisy) machine.
@@ -139,7 +139,7 @@ def projection(*, episode_s: float, score_per_plan_s: float, iteration_overhead_
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m cc_drake.distributed.bench",
+    parser = argparse.ArgumentParser(prog="python -m cc_drake.studies.scale",
                                      description=__doc__.splitlines()[0])
     parser.add_argument("--json", type=Path, default=None, help="write the figures here")
     parser.add_argument("--score-per-plan", type=float, default=0.055,
