@@ -168,7 +168,7 @@ def format_rollout_bench(result: dict) -> str:
         f"({ORIGINAL_EPISODE_MS / single['episode_ms']:.1f}x faster)",
         f"  physics step ({single['time_step_ms']:g} ms)         {single['step_us']:7.1f} us",
         f"  without spinning friction      {single['episode_ms_without_spinning_friction']:7.1f} ms"
-        f"   (the Python spinning-friction system is {100 * spin_share:.0f}% of an episode)",
+        f"   (spinning friction, the scene's configured model, is {100 * spin_share:.0f}% of an episode)",
         f"  reset (state, logs, Initialize){single['reset_ms']:7.2f} ms",
         f"  diagram build                  {single['build_ms']:7.1f} ms",
         "Throughput",
