@@ -3,7 +3,8 @@
 A ``CubeScene`` is a ``Diagram`` holding the ``MultibodyPlant`` and ``SceneGraph`` with
 the TriFinger, the stage and the cube loaded from SDF (``package://cc_drake/...``),
 the original's torque law (:class:`~cc_drake.systems.torque_law.FingerTorqueLaw`) and
-spinning friction (:class:`~cc_drake.systems.spinning_friction.SpinningFriction`), for
+spinning friction (:mod:`cc_drake.systems.table_spinning_friction`, or the per-contact
+:class:`~cc_drake.systems.spinning_friction.SpinningFriction`), for
 one set of :class:`~cc_drake.Factors`. Add it to any ``DiagramBuilder``
 (:func:`add_cube_scene`) and connect it by port name:
 
@@ -28,8 +29,9 @@ for a visualizer.
 Which factor goes where: the cube's edge is written into its SDF before parsing;
 gravity is set on the plant (plant-wide, so one plant per gravity value); the
 lateral friction coefficients of every geometry are assigned before any Context
-exists (:mod:`cc_drake.scene.friction`); mass with its inertia, spinning friction and
-the start pose are Context values, applied by :meth:`CubeScene.SetFactors`.
+exists (:mod:`cc_drake.scene.friction`); spinning friction is built into the table
+model's gains; mass with its inertia, the per-contact model's coefficients and the
+start pose are Context values, applied by :meth:`CubeScene.SetFactors`.
 """
 
 from __future__ import annotations
@@ -129,8 +131,8 @@ class CubeScene(Diagram):
         self.cube_body = plant.GetBodyByName("cube", self.cube)
         self._AssignFriction(stage_copies)
 
-        drag = self.config.link_drag
-        gains = TorqueLawGains() if drag == "joint" else TorqueLawGains(link_drag=(0.0, 0.0, 0.0))
+        joint_drag = self.config.link_drag == "joint"
+        gains = TorqueLawGains() if joint_drag else TorqueLawGains(link_drag=(0.0, 0.0, 0.0))
         torque_law = builder.AddSystem(FingerTorqueLaw(gains))
         torque_law.set_name("torque_law")
         builder.Connect(plant.get_state_output_port(self.robot),
@@ -138,33 +140,7 @@ class CubeScene(Diagram):
         builder.Connect(torque_law.GetOutputPort("torque"),
                         plant.get_actuation_input_port(self.robot))
         builder.ExportInput(torque_law.GetInputPort("joint_targets"), "joint_targets")
-        generalized_forces = []
-        self.spinning_friction = None
-        if self.config.spinning_friction and self.config.spinning_model == "table":
-            spin = builder.AddSystem(TableSpinningFriction(
-                plant, self.cube_body, mu_spin=self._SpinningPairs()["cube_stage"],
-                inertia=factors.mass * factors.size**2 / 6.0))
-            spin.set_name("spinning_friction")
-            builder.Connect(plant.get_state_output_port(self.cube), spin.GetInputPort("cube_state"))
-            builder.Connect(plant.get_generalized_contact_forces_output_port(self.cube),
-                            spin.GetInputPort("contact_force"))
-            generalized_forces.append(spin.GetOutputPort("generalized_force"))
-            self.spinning_friction = spin
-        elif self.config.spinning_friction:
-            spin = builder.AddSystem(
-                SpinningFriction(plant, scene_graph, self.cube_body, self.robot))
-            spin.set_name("spinning_friction")
-            builder.Connect(plant.get_contact_results_output_port(),
-                            spin.GetInputPort("contact_results"))
-            builder.Connect(plant.get_state_output_port(self.cube), spin.GetInputPort("cube_state"))
-            generalized_forces.append(spin.GetOutputPort("generalized_force"))
-            self.spinning_friction = spin
-        if drag == "exact":
-            link_drag = builder.AddSystem(LinkDrag(plant, self.robot))
-            link_drag.set_name("link_drag")
-            builder.Connect(plant.get_state_output_port(self.robot),
-                            link_drag.GetInputPort("robot_state"))
-            generalized_forces.append(link_drag.GetOutputPort("generalized_force"))
+        generalized_forces = self._AddForceSystems(builder)
         self._ConnectGeneralizedForces(builder, generalized_forces)
         builder.ExportOutput(plant.get_state_output_port(self.cube), "cube_state")
         builder.ExportOutput(plant.get_state_output_port(self.robot), "robot_state")
@@ -173,6 +149,34 @@ class CubeScene(Diagram):
         builder.ExportOutput(scene_graph.get_query_output_port(), "query_object")
         builder.BuildInto(self)
         self.set_name("cube_scene")
+
+    def _AddForceSystems(self, builder) -> list:
+        """Adds spinning friction and the exact link drag (as configured); returns their
+        generalized-force output ports."""
+        plant, config = self.plant, self.config
+        self.spinning_friction, ports = None, []
+        if config.spinning_friction:
+            if config.spinning_model == "table":
+                spin = TableSpinningFriction(
+                    plant, self.cube_body, mu_spin=self._SpinningPairs()["cube_stage"],
+                    inertia=self.factors.mass * self.factors.size**2 / 6.0)
+                contacts = (plant.get_generalized_contact_forces_output_port(self.cube),
+                            "contact_force")
+            else:
+                spin = SpinningFriction(plant, self.scene_graph, self.cube_body, self.robot)
+                contacts = (plant.get_contact_results_output_port(), "contact_results")
+            self.spinning_friction = builder.AddSystem(spin)
+            spin.set_name("spinning_friction")
+            builder.Connect(plant.get_state_output_port(self.cube), spin.GetInputPort("cube_state"))
+            builder.Connect(contacts[0], spin.GetInputPort(contacts[1]))
+            ports.append(spin.GetOutputPort("generalized_force"))
+        if config.link_drag == "exact":
+            link_drag = builder.AddSystem(LinkDrag(plant, self.robot))
+            link_drag.set_name("link_drag")
+            builder.Connect(plant.get_state_output_port(self.robot),
+                            link_drag.GetInputPort("robot_state"))
+            ports.append(link_drag.GetOutputPort("generalized_force"))
+        return ports
 
     def _ConnectGeneralizedForces(self, builder, ports: list) -> None:
         """Feeds the sum of ``ports`` to the plant's applied generalized force."""
