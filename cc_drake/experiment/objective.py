@@ -40,7 +40,7 @@ class PlanScore:
 
 
 class PlanObjective:
-    """Batch of plans (P, 6, 9) -> rewards (P,) and info {"c", "s", "n_failed"} (P,).
+    """Batch of plans (P, 6, 9) -> rewards (P,) and info {"f1", "silhouette", "n_failed"} (P,).
 
     engine: a :class:`cc_drake.rollout.RolloutEngine` over the fit objects followed by
     the eval objects (built once per cell and seed, reused for every batch). scorer: a
@@ -69,10 +69,10 @@ class PlanObjective:
     def __call__(self, plans) -> tuple[np.ndarray, dict[str, np.ndarray]]:
         """rewards (P,) = R of each plan; info: c (P,), s (P,), n_failed (P,) episodes."""
         scored = self.evaluate(plans)
-        rewards = np.array([p.score.r for p in scored], dtype=float)
+        rewards = np.array([p.score.reward for p in scored], dtype=float)
         info = {
-            "c": np.array([p.score.c for p in scored], dtype=float),
-            "s": np.array([p.score.s for p in scored], dtype=float),
+            "f1": np.array([p.score.f1 for p in scored], dtype=float),
+            "silhouette": np.array([p.score.silhouette for p in scored], dtype=float),
             "n_failed": np.array([p.n_failed for p in scored], dtype=float),
         }
         return rewards, info

@@ -43,7 +43,7 @@ __all__ = [
 ]
 
 ITERATION_COLUMNS: tuple[str, ...] = (
-    "iteration", "best_reward", "mean_reward", "elite_rewards", "c", "s", "best_so_far",
+    "iteration", "best_reward", "mean_reward", "elite_rewards", "f1", "silhouette", "best_so_far",
     "n_failed", "seconds", "sim_seconds", "score_seconds",
 )
 """The columns of ``iterations.csv``; elite_rewards is ";"-joined, best first."""
@@ -60,7 +60,7 @@ class IterationRow:
     """One search iteration (a row of ``iterations.csv``).
 
     best_reward, mean_reward: best and mean R of the iteration's batch (NaN if no finite
-    one). elite_rewards: the elites' R, best first (empty for PPO). c, s: F1 and
+    one). elite_rewards: the elites' R, best first (empty for PPO). f1, silhouette: F1 and
     silhouette of the batch's best plan. best_so_far: best R of this and every earlier
     iteration. n_failed: failed episodes in the batch (all plans, fit and eval).
     seconds: wall time of the iteration, of which sim_seconds simulating and
@@ -71,8 +71,8 @@ class IterationRow:
     best_reward: float
     mean_reward: float
     elite_rewards: tuple[float, ...]
-    c: float
-    s: float
+    f1: float
+    silhouette: float
     best_so_far: float
     n_failed: int
     seconds: float
@@ -119,7 +119,7 @@ class SearchProblem:
     """One cell and seed as a planner sees it.
 
     objective: :class:`cc_drake.experiment.objective.PlanObjective`, plans (P, 6, 9)
-    -> (rewards (P,), info {"c", "s", "n_failed"}). engine: the
+    -> (rewards (P,), info {"f1", "silhouette", "n_failed"}). engine: the
     :class:`cc_drake.rollout.RolloutEngine` behind it, fit objects then eval objects
     (for knot-by-knot planners: ``begin``/``step_knot``/``episodes``, then
     ``objective.score_rollout``). scorer: the :class:`cc_drake.scoring.Scorer`. fit,
@@ -141,7 +141,7 @@ class SearchOutcome:
     """What a search found.
 
     best_plan: (6, 9) in [-1, 1], the best plan of the whole search. best_reward: its R
-    on the eval set; best_info: its {"c", "s", "n_failed"}; best_iteration: where it was
+    on the eval set; best_info: its {"f1", "silhouette", "n_failed"}; best_iteration: where it was
     found. rows: every iteration's :class:`IterationRow`.
     """
 

@@ -39,7 +39,7 @@ __all__ = [
 ]
 
 RESULT_COLUMNS: tuple[str, ...] = (
-    "rq", "cell", "factor", "planner", "seed", "c", "s", "r", "best_search_reward", "seconds",
+    "rq", "cell", "factor", "planner", "seed", "f1", "silhouette", "reward", "best_search_reward", "seconds",
 )
 SUMMARY_COLUMNS: tuple[str, ...] = (
     "rq", "cell", "factor", "planner", "n_seeds", "f1_mean", "f1_std", "clust_mean",
@@ -95,7 +95,7 @@ def summarize(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
     summary = []
     for (cell, planner), group in cells.items():
         (f1_mean, f1_std), (cl_mean, cl_std), (r_mean, r_std) = (
-            _stats([row[key] for row in group]) for key in ("c", "s", "r")
+            _stats([row[key] for row in group]) for key in ("f1", "silhouette", "reward")
         )
         paper_f1, paper_clust = paper_values(cell, planner)
         summary.append({

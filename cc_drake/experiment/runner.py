@@ -46,7 +46,7 @@ from cc_drake.experiment.results import cell_folder_name, software_versions, wri
 __all__ = ["ExperimentReport", "WorkItem", "run_experiment", "work_items"]
 
 BACKENDS = ("serial", "threads", "processes")
-TEST_SCORE_KEYS = ("rq", "cell", "factor", "planner", "seed", "c", "s", "r",
+TEST_SCORE_KEYS = ("rq", "cell", "factor", "planner", "seed", "f1", "silhouette", "reward",
                    "best_search_reward", "seconds")
 
 
@@ -117,7 +117,7 @@ def run_experiment(
         for index, row in rows.items():
             if row is not None and not quiet:
                 print(f"{items[index].cell} seed {items[index].seed}: already done (F1 "
-                      f"{row['c']:.2f}, S {row['s']:.3f})", file=sys.stderr)
+                      f"{row['f1']:.2f}, S {row['silhouette']:.3f})", file=sys.stderr)
         todo = [index for index, row in rows.items() if row is None]
         run_item = functools.partial(_run_item, config=config, planner=planner,
                                      backend=backend, workers=workers)
@@ -249,7 +249,7 @@ def _progress(item: WorkItem, planner: Planner, store: CheckpointStore, quiet: b
     def callback(row: IterationRow) -> None:
         bar.update(1)
         bar.set_postfix(best=f"{row.best_so_far:.3f}", this=f"{row.best_reward:.3f}",
-                        c=f"{row.c:.2f}", s=f"{row.s:.3f}")
+                        c=f"{row.f1:.2f}", s=f"{row.silhouette:.3f}")
 
     if store.rows:
         bar.set_postfix(best=f"{store.rows[-1].best_so_far:.3f}")
@@ -321,7 +321,7 @@ def _test(item: WorkItem, *, config, planner, sets, scorer, best_plan, fit_rollo
     seconds = timing["build_seconds"] + timing["search_seconds"] + timing["test_seconds"]
     scores = {
         "rq": config.rq, "cell": item.cell, "factor": cell_metadata(item.cell)["factor"],
-        "planner": planner.name, "seed": item.seed, "c": score.c, "s": score.s, "r": score.r,
+        "planner": planner.name, "seed": item.seed, "f1": score.f1, "silhouette": score.silhouette, "reward": score.reward,
         "degenerate": score.degenerate,
         "n_failed": fit_rollout.num_failed + test_rollout.num_failed,
         "best_search_reward": outcome.best_reward, "best_search_info": outcome.best_info,

@@ -218,7 +218,7 @@ def split_rewards(recording, *, factor: str, threshold: float, scorer) -> np.nda
                          f"cubes below and above {factor} = {threshold}")
     positions = recording.cube_position
     return np.array([
-        scorer.score(positions[fit, p], labels[fit], positions[evaluate, p], labels[evaluate]).r
+        scorer.score(positions[fit, p], labels[fit], positions[evaluate, p], labels[evaluate]).reward
         for p in range(recording.num_plans)])
 
 

@@ -253,7 +253,7 @@ class CEM:
         plans: (n_plans, horizon, action_dim), normally from :meth:`ask`. rewards:
         (n_plans,), higher is better; NaN and infinite rewards rank worst, are never
         elites and never best. info: optional {name: (n_plans,)} values kept for the
-        best plan (e.g. {"c": ..., "s": ...}). If fewer than two rewards are finite the
+        best plan (e.g. {"f1": ..., "silhouette": ...}). If fewer than two rewards are finite the
         distribution is left as it was. Returns the iteration's record.
         """
         plans, rewards, info = self._check_batch(plans, rewards, info)

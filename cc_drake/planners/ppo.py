@@ -129,15 +129,15 @@ class PPOConfig:
 class PPOIterationRecord:
     """One training iteration (a row of the learning curve).
 
-    iteration: 0-based. reward: the batch episode's R. c, s: its F1 and silhouette (NaN if
+    iteration: 0-based. reward: the batch episode's R. f1, silhouette: its F1 and silhouette (NaN if
     the reward function gave none). n_failed: failed episodes in the batch. degenerate:
     the scorer's reason for a worst result, or None. best_so_far: best reward up to here.
     """
 
     iteration: int
     reward: float
-    c: float
-    s: float
+    f1: float
+    silhouette: float
     n_failed: int
     degenerate: str | None
     best_so_far: float
@@ -186,8 +186,8 @@ def rollout_policy(model, env) -> tuple[np.ndarray, float, dict[str, Any]]:
 
 def _info_values(info: Mapping[str, Any]) -> dict[str, Any]:
     return {
-        "c": float(info.get("c", math.nan)),
-        "s": float(info.get("s", math.nan)),
+        "f1": float(info.get("f1", math.nan)),
+        "silhouette": float(info.get("silhouette", math.nan)),
         "n_failed": int(info.get("n_failed", 0)),
         "degenerate": info.get("degenerate"),
     }
@@ -365,7 +365,7 @@ class PPOPlanner:
             self._best_reward, self._best_info = reward, values
             self._best_iteration = self.iteration
         self.history.append(PPOIterationRecord(
-            iteration=self.iteration, reward=reward, c=values["c"], s=values["s"],
+            iteration=self.iteration, reward=reward, f1=values["f1"], silhouette=values["silhouette"],
             n_failed=values["n_failed"], degenerate=values["degenerate"],
             best_so_far=self._best_reward,
         ))

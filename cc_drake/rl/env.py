@@ -58,7 +58,7 @@ class ScorerReward:
             N_eval >= 3: the silhouette needs it).
 
     Calling it on a result over N_fit + N_eval episodes returns
-    ``(r, {"c": C, "s": S, "degenerate": reason or None})``.
+    ``(r, {"f1": C, "silhouette": S, "degenerate": reason or None})``.
     """
 
     def __init__(self, scorer, fit_labels, eval_labels):
@@ -76,7 +76,7 @@ class ScorerReward:
         score = self.scorer.score(
             trajectories[:n_fit], self.fit_labels, trajectories[n_fit:], self.eval_labels
         )
-        return float(score.r), {"c": score.c, "s": score.s, "degenerate": score.degenerate}
+        return float(score.reward), {"f1": score.f1, "silhouette": score.silhouette, "degenerate": score.degenerate}
 
 
 def _quaternion_angles(quaternions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -45,7 +45,7 @@ class _ObjectiveReward:
 
     def __call__(self, result) -> tuple[float, dict[str, Any]]:
         score = self.objective.score_rollout(result)
-        return float(score.r), {"c": score.c, "s": score.s, "degenerate": score.degenerate}
+        return float(score.reward), {"f1": score.f1, "silhouette": score.silhouette, "degenerate": score.degenerate}
 
 
 class ExperimentPPO:
@@ -117,7 +117,7 @@ class ExperimentPPO:
         _write_summary(checkpoint.directory / SUMMARY_NAME, planner, training, plan, test_scores)
         return SearchOutcome(
             best_plan=plan, best_reward=training.policy_reward,
-            best_info={k: training.policy_info[k] for k in ("c", "s", "n_failed")},
+            best_info={k: training.policy_info[k] for k in ("f1", "silhouette", "n_failed")},
             best_iteration=self.n_iterations - 1, rows=list(checkpoint.rows),
         )
 
@@ -133,7 +133,7 @@ class ExperimentPPO:
         problem.objective.sim_seconds += env.sim_seconds - sim  # the runner's time totals
         row = IterationRow(
             iteration=record.iteration, best_reward=record.reward, mean_reward=record.reward,
-            elite_rewards=(), c=record.c, s=record.s, best_so_far=record.best_so_far,
+            elite_rewards=(), f1=record.f1, silhouette=record.silhouette, best_so_far=record.best_so_far,
             n_failed=record.n_failed, seconds=time.perf_counter() - start,
             sim_seconds=env.sim_seconds - sim, score_seconds=env.reward_seconds - score,
         )
@@ -161,10 +161,10 @@ class ExperimentPPO:
         score = ScorerReward(problem.scorer, problem.fit.labels, test.labels)
         with CausalCuriosityEnv(engine, reward_fn=score, owns_engine=True) as env:
             plan, reward, info = planner.plan_on(env)
-            scores = {"policy_plan": {"r": reward, **info}}
+            scores = {"policy_plan": {"reward": reward, **info}}
             if best_plan is not None:
                 reward, info = score(engine.run(best_plan)[0])
-                scores["best_training_plan"] = {"r": reward, **info}
+                scores["best_training_plan"] = {"reward": reward, **info}
         return plan, scores
 
 def _remove_stale(checkpoint, state) -> None:
@@ -178,7 +178,7 @@ def _remove_stale(checkpoint, state) -> None:
 def _write_curve(path: Path, history: list[PPOIterationRecord]) -> None:
     from cc_drake.experiment.files import write_csv_atomic
 
-    columns = ("iteration", "reward", "c", "s", "n_failed")
+    columns = ("iteration", "reward", "f1", "silhouette", "n_failed")
     write_csv_atomic(path, columns, [[getattr(r, k) for k in columns] for r in history])
 
 

@@ -138,9 +138,9 @@ def run_scoring_bench(*, repeats: int = 5, seed: int = 0) -> dict:
             "median_cpu_ms": float(np.median(timings[name]["cpu"])),
             "times_ms": timings[name]["wall"],
             "cpu_times_ms": timings[name]["cpu"],
-            "c": results[name].c,
-            "s": results[name].s,
-            "r": results[name].r,
+            "c": results[name].f1,
+            "s": results[name].silhouette,
+            "r": results[name].reward,
             "degenerate": results[name].degenerate,
         }
         for name in scorers
@@ -204,7 +204,7 @@ def _scores(scorer: Scorer, seeds, variant, scale: float = 1.0) -> dict:
         fit_x, fit_z, eval_x, eval_z = draw
         start = time.perf_counter()
         result = scorer.score(scale * fit_x, fit_z, scale * eval_x, eval_z)
-        rows.append((result.c, result.s, 1e3 * (time.perf_counter() - start)))
+        rows.append((result.f1, result.silhouette, 1e3 * (time.perf_counter() - start)))
     rows = np.array(rows)
     sem = rows.std(axis=0) / np.sqrt(max(1, len(rows) - 1))
     return {"c": rows[:, 0].mean(), "c_sem": sem[0], "s": rows[:, 1].mean(),

@@ -52,14 +52,15 @@ every trajectory assigned to one group, a NaN/inf divergence."""
 class ScoreResult:
     """The reward of one plan on one scenario.
 
-    c: F1 in [0, 1]; s: silhouette in [-1, 1]; r = c + k·s. fit_assignment (N,) and
+    f1: F1 in [0, 1]; silhouette: in [-1, 1]; reward = f1 + k·silhouette (the paper's
+    C, S and R = C + k·S). fit_assignment (N,) and
     eval_assignment (M,): assigned groups 0/1, -1 where not computed (degenerate input).
     degenerate: None, or one of ``DEGENERATE_REASONS``.
     """
 
-    c: float
-    s: float
-    r: float
+    f1: float
+    silhouette: float
+    reward: float
     fit_assignment: np.ndarray
     eval_assignment: np.ndarray
     degenerate: str | None = None
@@ -99,7 +100,7 @@ class Scorer:
     ...     X = t * np.array([0.1] * n + [0.01] * n)[:, None, None] * [1.0, 0.0, 0.0]
     ...     return X + rng.normal(0.0, 1e-4, X.shape), np.repeat([0, 1], n)
     >>> result = Scorer().score(*draw(5), *draw(5))
-    >>> result.c, result.eval_assignment.tolist(), bool(result.s > 0.9), result.degenerate
+    >>> result.f1, result.eval_assignment.tolist(), bool(result.silhouette > 0.9), result.degenerate
     (1.0, [0, 0, 0, 0, 0, 1, 1, 1, 1, 1], True, None)
     """
 
@@ -160,9 +161,9 @@ class Scorer:
         except _Degenerate as worst:
             self.degenerate_counts[worst.reason] += 1
             return ScoreResult(
-                c=0.0,
-                s=-1.0,
-                r=-self.silhouette_weight,
+                f1=0.0,
+                silhouette=-1.0,
+                reward=-self.silhouette_weight,
                 fit_assignment=_frozen(worst.fit_assignment, fit_z.size),
                 eval_assignment=_frozen(worst.eval_assignment, eval_z.size),
                 degenerate=worst.reason,
@@ -185,9 +186,9 @@ class Scorer:
         c = float(f1_score(eval_z, eval_groups, pos_label=1, average="binary", zero_division=0.0))
         s = float(silhouette_score(distance, eval_groups, metric="precomputed"))
         return ScoreResult(
-            c=c,
-            s=s,
-            r=c + self.silhouette_weight * s,
+            f1=c,
+            silhouette=s,
+            reward=c + self.silhouette_weight * s,
             fit_assignment=_frozen(fit_groups, fit_z.size),
             eval_assignment=_frozen(eval_groups, eval_z.size),
         )

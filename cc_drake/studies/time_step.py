@@ -119,11 +119,11 @@ def _compare(step, model, run, reference_run, n_extremes: int) -> dict:
         "mean_error_mm_median": 1e3 * float(np.nanmedian(extremes.mean(axis=-1))),
         "relative_error_median": float(np.nanmedian(relative)),
         "moved_episodes": int(moved.sum()),
-        "f1_mean": float(np.mean([s.c for s in scores])),
-        "silhouette_mean": float(np.mean([s.s for s in scores])),
-        "f1_abs_change_mean": float(np.mean([abs(a.c - b.c) for a, b in
+        "f1_mean": float(np.mean([s.f1 for s in scores])),
+        "silhouette_mean": float(np.mean([s.silhouette for s in scores])),
+        "f1_abs_change_mean": float(np.mean([abs(a.f1 - b.f1) for a, b in
                                              zip(scores, ref_scores, strict=True)])),
-        "silhouette_abs_change_mean": float(np.mean([abs(a.s - b.s) for a, b in
+        "silhouette_abs_change_mean": float(np.mean([abs(a.silhouette - b.silhouette) for a, b in
                                                      zip(scores, ref_scores, strict=True)])),
         "same_assignment_fraction": float(np.mean(same_assignment)),
     }
@@ -197,6 +197,6 @@ def run_transfer_check(result_dir, *, steps=(0.001, 0.0005), seeds=None,
             score = Scorer().score(result.trajectories[:n_fit], sets.fit.labels,
                                    result.trajectories[n_fit:], sets.test.labels)
             rows.append({"cell": seed_dir.parent.name, "seed": seed_dir.name,
-                         "step_ms": step * 1e3, "c": score.c, "s": score.s,
-                         "c_default": default["c"], "s_default": default["s"]})
+                         "step_ms": step * 1e3, "f1": score.f1, "silhouette": score.silhouette,
+                         "c_default": default["f1"], "s_default": default["silhouette"]})
     return rows

@@ -74,8 +74,8 @@ def test_tiny_rq1_run_writes_every_file(tiny_run):
     assert trajectories.shape == (4, 198, 3) and labels.tolist() == [0, 0, 1, 1]
     assert np.all(np.isfinite(trajectories))
     scores = json.loads((seed_dir / "test_scores.json").read_text())
-    assert {"c", "s", "r", "degenerate", "n_failed", "seed"} <= set(scores)
-    assert scores["r"] == pytest.approx(scores["c"] + 0.1 * scores["s"])
+    assert {"f1", "silhouette", "reward", "degenerate", "n_failed", "seed"} <= set(scores)
+    assert scores["reward"] == pytest.approx(scores["f1"] + 0.1 * scores["silhouette"])
     assert scores["best_search_reward"] == best_so_far
     scenario = load_scenario(str(seed_dir / "scenario.yaml"))
     assert scenario.name == "rq1/mass"
@@ -83,16 +83,16 @@ def test_tiny_rq1_run_writes_every_file(tiny_run):
     (result,) = json.loads((tiny_run / "results.json").read_text())
     assert {k: result[k] for k in ("rq", "cell", "factor", "planner", "seed")} == {
         "rq": "rq1", "cell": "rq1/mass", "factor": "mass", "planner": "cem", "seed": 0}
-    assert (result["c"], result["s"]) == (scores["c"], scores["s"])
+    assert (result["f1"], result["silhouette"]) == (scores["f1"], scores["silhouette"])
     (csv_row,) = read_csv(tiny_run / "results.csv")
-    assert list(csv_row) == list(RESULT_COLUMNS) and float(csv_row["s"]) == scores["s"]
+    assert list(csv_row) == list(RESULT_COLUMNS) and float(csv_row["silhouette"]) == scores["silhouette"]
     (summary,) = read_csv(tiny_run / "summary.csv")
     assert list(summary) == list(SUMMARY_COLUMNS)
     assert (summary["paper_f1"], summary["paper_clust"]) == ("1.0", "0.909")
     table = (tiny_run / "table.md").read_text()
     assert "Table 2" in table and "| mass |" in table
     assert "(paper 1.00)" in table and "(paper 0.909)" in table
-    assert f"{scores['c']:.2f} ± 0.00 (paper 1.00)" in table
+    assert f"{scores['f1']:.2f} ± 0.00 (paper 1.00)" in table
 
 
 def test_rerun_of_a_finished_run_simulates_nothing(tiny_run, no_simulation):
@@ -130,7 +130,7 @@ def test_a_killed_run_resumes_to_the_uninterrupted_result(tiny_run, tmp_path):
     assert [[r[c] for c in keep] for r in read_csv(ours / "iterations.csv")] == [
         [r[c] for c in keep] for r in read_csv(reference / "iterations.csv")]
     scores, expected = (json.loads((d / "test_scores.json").read_text()) for d in (ours, reference))
-    for key in ("c", "s", "r", "best_search_reward", "best_iteration", "n_failed"):
+    for key in ("f1", "silhouette", "reward", "best_search_reward", "best_iteration", "n_failed"):
         assert scores[key] == expected[key], key
     state, expected_state = (json.loads((d / "checkpoint.json").read_text())["state"]
                              for d in (ours, reference))

@@ -102,7 +102,7 @@ def test_paper_values_of_every_table():
 def _rows(cells, planner="cem"):
     return [
         {"rq": cell.split("/")[0], "cell": cell, "factor": cell.split("/")[1], "planner": planner,
-         "seed": seed, "c": 1.0 - 0.1 * seed, "s": 0.8, "r": 1.08 - 0.1 * seed,
+         "seed": seed, "f1": 1.0 - 0.1 * seed, "silhouette": 0.8, "reward": 1.08 - 0.1 * seed,
          "best_search_reward": 1.0, "seconds": 1.0}
         for cell in cells for seed in (0, 1)
     ]
@@ -129,7 +129,7 @@ def test_tables_carry_the_papers_values():
 
 def test_iteration_row_round_trips_exactly():
     row = IterationRow(iteration=3, best_reward=1.0 / 3.0, mean_reward=math.nan,
-                       elite_rewards=(0.1, 0.2), c=1.0, s=-1.0, best_so_far=2.0 / 3.0,
+                       elite_rewards=(0.1, 0.2), f1=1.0, silhouette=-1.0, best_so_far=2.0 / 3.0,
                        n_failed=2, seconds=0.5)
     again = IterationRow.from_dict(json.loads(json.dumps(row.to_dict())))
     assert again.best_reward == row.best_reward and math.isnan(again.mean_reward)
@@ -170,8 +170,8 @@ def test_objective_runs_the_batch_in_one_call_and_splits_fit_from_eval():
                               eval_labels=labels)
     rewards, info = objective(np.zeros((3, 6, 9)))
     assert engine.calls == [3]
-    assert rewards.shape == (3,) and np.all(info["c"] == 1.0) and np.all(info["n_failed"] == 0)
-    assert np.allclose(rewards, info["c"] + 0.1 * info["s"])
+    assert rewards.shape == (3,) and np.all(info["f1"] == 1.0) and np.all(info["n_failed"] == 0)
+    assert np.allclose(rewards, info["f1"] + 0.1 * info["silhouette"])
 
 
 def test_objective_gives_a_failed_episode_the_worst_reward():
@@ -190,7 +190,7 @@ def _cem_search(directory, *, stop_after=None, n_iterations=6):
 
     def objective(plans):
         rewards = -((plans - target) ** 2).sum(axis=(1, 2))
-        return rewards, {"c": rewards, "s": 0 * rewards, "n_failed": 0 * rewards}
+        return rewards, {"f1": rewards, "silhouette": 0 * rewards, "n_failed": 0 * rewards}
 
     objective.last_sim_seconds = objective.last_score_seconds = 0.0
     problem = SearchProblem(objective=objective, engine=None, scorer=None, fit=None, eval=None,

@@ -174,16 +174,16 @@ def test_best_plan_is_the_best_ever_seen_not_the_last():
         rewards = np.full(len(plans), -float(len(calls)))
         if len(calls) == 3:
             rewards[3] = 10.0
-        return rewards, {"c": rewards * 2, "s": rewards + 1}
+        return rewards, {"f1": rewards * 2, "silhouette": rewards + 1}
 
     result = CEM(CEMConfig(n_iterations=8)).run(objective)
     assert result.best_iteration == 2
     assert result.best_reward == 10.0
     np.testing.assert_array_equal(result.best_plan, calls[2][3])
     assert not np.array_equal(result.best_plan, calls[-1][0])
-    assert result.best_info == {"c": 20.0, "s": 11.0}
+    assert result.best_info == {"f1": 20.0, "silhouette": 11.0}
     assert [r.best_so_far for r in result.history] == [-1.0, -1.0, 10, 10, 10, 10, 10, 10]
-    assert result.history[2].best_info == {"c": 20.0, "s": 11.0}
+    assert result.history[2].best_info == {"f1": 20.0, "silhouette": 11.0}
     assert result.history[5].best_reward == -6.0
 
 
@@ -236,10 +236,10 @@ def test_callback_receives_every_record_in_order():
 
 
 def test_record_round_trips_through_json():
-    record = IterationRecord(3, 0.5, math.nan, (0.5, 0.25), {"c": -math.inf, "s": 0.1}, 0.7, 2)
+    record = IterationRecord(3, 0.5, math.nan, (0.5, 0.25), {"f1": -math.inf, "silhouette": 0.1}, 0.7, 2)
     again = IterationRecord.from_dict(json.loads(json.dumps(record.to_dict(), allow_nan=False)))
     assert again.to_dict() == record.to_dict()
-    assert math.isnan(again.mean_reward) and again.best_info["c"] == -math.inf
+    assert math.isnan(again.mean_reward) and again.best_info["f1"] == -math.inf
 
 
 def test_same_seed_same_plans_and_no_global_seeding():
@@ -265,7 +265,7 @@ def test_resumed_run_equals_uninterrupted_run(sampler):
         def objective(plans):
             log.append(plans.copy())
             rewards = -((plans - target) ** 2).sum(axis=(1, 2))
-            return rewards, {"c": rewards / 2, "s": -rewards}
+            return rewards, {"f1": rewards / 2, "silhouette": -rewards}
 
         return objective
 
@@ -334,7 +334,7 @@ def test_tell_rejects_badly_shaped_input():
     with pytest.raises(ValueError, match="rewards"):
         cem.tell(plans, np.zeros(4))
     with pytest.raises(ValueError, match="info"):
-        cem.tell(plans, np.zeros(5), {"c": np.zeros(3)})
+        cem.tell(plans, np.zeros(5), {"f1": np.zeros(3)})
 
 
 @pytest.mark.parametrize(

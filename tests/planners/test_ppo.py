@@ -166,13 +166,13 @@ def test_cli_experiment_with_ppo_writes_the_results_and_resumes_exactly(tmp_path
     assert curve[0] == "iteration,reward,c,s,n_failed" and len(curve) == 3
     scores = json.loads((seed_dir / "test_scores.json").read_text())
     summary = json.loads((seed_dir / "ppo_summary.json").read_text())
-    assert scores["planner"] == "ppo" and 0.0 <= scores["c"] <= 1.0
+    assert scores["planner"] == "ppo" and 0.0 <= scores["f1"] <= 1.0
     np.testing.assert_array_equal(np.load(seed_dir / "best_plan.npy"), summary["test_batch_plan"])
     # The closed-loop episode on fit + test objects scores exactly as the runner's replay.
     closed_loop = summary["test_scores"]["policy_plan"]
-    assert (closed_loop["c"], closed_loop["s"], closed_loop["r"]) == (
-        scores["c"], scores["s"], scores["r"])
-    assert set(summary["test_scores"]["best_training_plan"]) >= {"c", "s", "r", "degenerate"}
+    assert (closed_loop["f1"], closed_loop["silhouette"], closed_loop["reward"]) == (
+        scores["f1"], scores["silhouette"], scores["reward"])
+    assert set(summary["test_scores"]["best_training_plan"]) >= {"f1", "silhouette", "reward", "degenerate"}
     assert "| mass |" in (tmp_path / "a" / "table.md").read_text().lower()
     with pytest.raises(ValueError, match="not a PPO state"):
         ExperimentPPO(n_iterations=2).check_state({"cem": {}}, seed=0)
@@ -208,7 +208,7 @@ def assert_same_seed_results(a, b):
     assert summaries[0] == summaries[1]
     np.testing.assert_array_equal(np.load(a / "best_plan.npy"), np.load(b / "best_plan.npy"))
     scores = [json.loads((d / "test_scores.json").read_text()) for d in (a, b)]
-    triples = [(score["c"], score["s"], score["r"]) for score in scores]
+    triples = [(score["f1"], score["silhouette"], score["reward"]) for score in scores]
     assert triples[0] == triples[1]
     timing = {"seconds", "sim_seconds", "score_seconds"}
     assert timing <= set(ITERATION_COLUMNS)

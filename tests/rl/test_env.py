@@ -68,8 +68,8 @@ def test_episode_is_six_knots_with_the_scorer_reward_at_the_end(env):
     np.testing.assert_array_equal(observations[:, :7], np.eye(7))  # the knot one-hot
     assert terminated and not truncated
     np.testing.assert_array_equal(rewards[:5], 0.0)
-    assert rewards[5] == info["reward"] == pytest.approx(info["c"] + 0.1 * info["s"])
-    assert 0.0 <= info["c"] <= 1.0 and info["n_failed"] == 0 and info["degenerate"] is None
+    assert rewards[5] == info["reward"] == pytest.approx(info["f1"] + 0.1 * info["silhouette"])
+    assert 0.0 <= info["f1"] <= 1.0 and info["n_failed"] == 0 and info["degenerate"] is None
     np.testing.assert_array_equal(info["plan"], actions.astype(float))
     with pytest.raises(RuntimeError, match="reset"):
         env.step(actions[0])
@@ -119,7 +119,7 @@ def test_failed_episode_in_the_batch_gives_the_worst_reward():
         failed = env.last_result.failed
     assert failed.tolist() == [False, False, False, False, True], "FLUNG_OUT no longer fails"
     assert terminated and rewards[-1] == -scorer.silhouette_weight
-    assert (info["c"], info["s"], info["n_failed"]) == (0.0, -1.0, 1)
+    assert (info["f1"], info["silhouette"], info["n_failed"]) == (0.0, -1.0, 1)
     assert info["degenerate"] == "failed episode"
     assert all(env.observation_space.contains(o) for o in observations)
 

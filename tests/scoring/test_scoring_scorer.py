@@ -32,19 +32,19 @@ SEPARABLE = {"amplitudes_mm": ((120.0, 150.0), (5.0, 10.0)), "heading_spread": 0
 def test_well_separated_groups_score_c_one_and_s_near_one(seed):
     result = Scorer().score(*_draw(seed, **SEPARABLE))
     assert result.degenerate is None
-    assert result.c == 1.0
-    assert result.s > 0.9
-    assert result.r == pytest.approx(result.c + 0.1 * result.s)
+    assert result.f1 == 1.0
+    assert result.silhouette > 0.9
+    assert result.reward == pytest.approx(result.f1 + 0.1 * result.silhouette)
 
 
 def test_c_and_s_are_sklearns_f1_and_silhouette_of_the_assignment():
     fit_x, fit_z, eval_x, eval_z = _draw(0)
     result = Scorer(silhouette_weight=0.3, resolution=0.0).score(fit_x, fit_z, eval_x, eval_z)
-    assert result.c == f1_score(eval_z, result.eval_assignment, pos_label=1)
+    assert result.f1 == f1_score(eval_z, result.eval_assignment, pos_label=1)
     D = np.maximum(soft_dtw_divergence_matrix(eval_x, gamma=DEFAULT_GAMMA), 0.0)
-    assert result.s == pytest.approx(
+    assert result.silhouette == pytest.approx(
         silhouette_score(D, result.eval_assignment, metric="precomputed"), rel=1e-12)
-    assert result.r == pytest.approx(result.c + 0.3 * result.s)
+    assert result.reward == pytest.approx(result.f1 + 0.3 * result.silhouette)
 
 
 @pytest.mark.slow  # ~5 s: tslearn compiles its DTW on first use
@@ -52,7 +52,7 @@ def test_dtw_silhouette_is_the_originals_hard_dtw_silhouette():
     fit_x, fit_z, eval_x, eval_z = _draw(1)
     result = Scorer(silhouette="dtw", resolution=0.0).score(fit_x, fit_z, eval_x, eval_z)
     expected = silhouette_score(cdist_dtw(eval_x), result.eval_assignment, metric="precomputed")
-    assert result.s == pytest.approx(expected, rel=1e-12)
+    assert result.silhouette == pytest.approx(expected, rel=1e-12)
 
 
 def test_one_distribution_gives_chance_c_and_silhouette_near_zero():
@@ -66,8 +66,8 @@ def test_one_distribution_gives_chance_c_and_silhouette_near_zero():
         results.append(scorer.score(fit_x, labels, eval_x, labels))
     real = [r for r in results if r.degenerate is None]
     assert len(real) >= 20
-    assert 0.3 < np.mean([r.c for r in real]) < 0.7
-    assert abs(np.mean([r.s for r in real])) < 0.1
+    assert 0.3 < np.mean([r.f1 for r in real]) < 0.7
+    assert abs(np.mean([r.silhouette for r in real])) < 0.1
 
 
 def test_scores_do_not_depend_on_the_order_of_objects():
@@ -77,7 +77,7 @@ def test_scores_do_not_depend_on_the_order_of_objects():
     result = Scorer().score(fit_x, fit_z, eval_x, eval_z)
     permuted = Scorer().score(fit_x[fit_order], fit_z[fit_order],
                               eval_x[eval_order], eval_z[eval_order])
-    assert (permuted.c, permuted.s) == pytest.approx((result.c, result.s), rel=1e-12)
+    assert (permuted.f1, permuted.silhouette) == pytest.approx((result.f1, result.silhouette), rel=1e-12)
     np.testing.assert_array_equal(permuted.eval_assignment, result.eval_assignment[eval_order])
     np.testing.assert_array_equal(permuted.fit_assignment, result.fit_assignment[fit_order])
 
@@ -87,21 +87,21 @@ def test_swapping_the_labels_swaps_the_assignment_and_the_positive_group():
     result = Scorer().score(fit_x, fit_z, eval_x, eval_z)
     swapped = Scorer().score(fit_x, 1 - fit_z, eval_x, 1 - eval_z)
     np.testing.assert_array_equal(swapped.eval_assignment, 1 - result.eval_assignment)
-    assert swapped.s == pytest.approx(result.s, rel=1e-12)
-    assert swapped.c == f1_score(eval_z, result.eval_assignment, pos_label=0)
+    assert swapped.silhouette == pytest.approx(result.silhouette, rel=1e-12)
+    assert swapped.f1 == f1_score(eval_z, result.eval_assignment, pos_label=0)
 
 
 def test_downsampling_averages_frames_and_keeps_a_separable_score():
     fit_x, fit_z, eval_x, eval_z = _draw(4, every=1, **SEPARABLE)
     result = Scorer(downsample=3).score(fit_x, fit_z, eval_x, eval_z)
-    assert result.c == 1.0 and result.s > 0.9
+    assert result.f1 == 1.0 and result.silhouette > 0.9
     assert Scorer(downsample=3)._downsampled(fit_x).shape == (12, 66, 3)
 
 
 def test_result_is_frozen_and_its_arrays_read_only():
     result = Scorer().score(*_draw(5))
     with pytest.raises(dataclasses.FrozenInstanceError):
-        result.c = 1.0
+        result.f1 = 1.0
     with pytest.raises(ValueError):
         result.eval_assignment[0] = 1
     assert isinstance(result, ScoreResult)
@@ -109,7 +109,7 @@ def test_result_is_frozen_and_its_arrays_read_only():
 
 def _assert_worst(result, reason, k=0.1):
     assert result.degenerate == reason
-    assert (result.c, result.s, result.r) == (0.0, -1.0, -k)
+    assert (result.f1, result.silhouette, result.reward) == (0.0, -1.0, -k)
 
 
 def _with(x, index, value):
@@ -168,9 +168,9 @@ def test_everything_assigned_to_one_group_gives_the_worst_result():
 
 def test_the_worst_result_ranks_below_every_real_result():
     scorer = Scorer()
-    real = [scorer.score(*_draw(seed)).r for seed in range(5)]
+    real = [scorer.score(*_draw(seed)).reward for seed in range(5)]
     fit_x, fit_z, eval_x, eval_z = _draw(0)
-    worst = scorer.score(_with(fit_x, (0,), np.nan), fit_z, eval_x, eval_z).r
+    worst = scorer.score(_with(fit_x, (0,), np.nan), fit_z, eval_x, eval_z).reward
     assert worst <= min(real)
 
 
@@ -238,10 +238,10 @@ def test_micrometre_differences_below_the_resolution_do_not_separate():
     labels = np.repeat([0, 1], 6)
     scorer = Scorer()
     result = scorer.score(resting[::2], labels[::2], resting[1::2], labels[1::2])
-    assert result.degenerate is not None and result.r == pytest.approx(-0.1)
+    assert result.degenerate is not None and result.reward == pytest.approx(-0.1)
     # Without the resolution the sinking depth alone separates the groups.
     raw = Scorer(resolution=0.0).score(resting[::2], labels[::2], resting[1::2], labels[1::2])
-    assert raw.c == 1.0
+    assert raw.f1 == 1.0
 
 
 def test_resolution_must_be_non_negative():
