@@ -3,7 +3,10 @@
 A scenario is data (:class:`Scenario`, YAML through Drake's typed YAML), built
 for the paper's families by name (:func:`get_scenario`, :func:`scenarios_for`)
 or read from a file (:func:`load_scenario`), and turned into objects by
-:func:`sample_object_sets`:
+:func:`sample_object_sets`. Modules, each importing only those before it:
+``model`` (the dataclasses), ``cells`` (groups as weighted boxes),
+``validation``, ``io`` (YAML), ``families`` (the paper's RQ1–RQ5), ``lookup``
+(a name, a file or YAML text), and ``sampling``:
 
 >>> from cc_drake.scenarios import get_scenario, sample_object_sets
 >>> scenario = get_scenario("rq1/mass")
@@ -38,6 +41,13 @@ from cc_drake.scenarios.families import (
     scenarios_for,
     thirds,
 )
+from cc_drake.scenarios.io import (
+    read_scenario,
+    scenario_from_yaml,
+    scenario_to_yaml,
+    write_scenario,
+)
+from cc_drake.scenarios.lookup import load_scenario
 from cc_drake.scenarios.model import (
     CausalModel,
     CausalVariable,
@@ -46,17 +56,13 @@ from cc_drake.scenarios.model import (
     ObjectCounts,
     Scenario,
     Secondary,
-    load_scenario,
-    read_scenario,
-    scenario_from_yaml,
-    scenario_to_yaml,
-    write_scenario,
 )
 from cc_drake.scenarios.sampling import (
     SET_NAMES,
     LabelledObjects,
     ObjectSets,
     draw_from_cells,
+    draw_secondary,
     sample_object_sets,
 )
 from cc_drake.scenarios.validation import validate_scenario
@@ -83,6 +89,7 @@ __all__ = [
     "causal_scenario",
     "compiled_groups",
     "draw_from_cells",
+    "draw_secondary",
     "full_range_scenario",
     "gap_intervals",
     "gap_scenario",

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import itertools
 
+from cc_drake.factors import FACTOR_NAMES
 from cc_drake.scenarios.model import CausalModel, Cell, Group, Scenario
 
 IndexAssignment = dict[str, int]
@@ -68,8 +69,14 @@ def _causal_cells(model: CausalModel, when: IndexAssignment) -> list[Cell]:
     return cells
 
 
-def group_cells(scenario: Scenario, group: Group) -> list[Cell]:
+def group_cells(scenario: Scenario, group: Group, *, include_secondary: bool = True) -> list[Cell]:
     """One group as weighted boxes, the secondary factor crossed in.
+
+    Crossed in, each box is repeated once per secondary range with an equal
+    share of its weight: the distribution of one object of the group. The
+    sampler draws the secondary factor of a whole set at once instead, to
+    balance it across the groups (:func:`cc_drake.scenarios.draw_secondary`),
+    and so asks for the boxes without it (``include_secondary=False``).
 
     The weights are normalised to sum to 1. An empty list means the group
     can hold no object (no cells, or a ``when`` that no index assignment of
@@ -79,7 +86,7 @@ def group_cells(scenario: Scenario, group: Group) -> list[Cell]:
         cells = _causal_cells(scenario.causal_model, group.when)
     else:
         cells = [Cell(ranges=dict(cell.ranges), weight=cell.weight) for cell in group.cells]
-    if scenario.secondary is not None and scenario.secondary.ranges:
+    if include_secondary and scenario.secondary is not None and scenario.secondary.ranges:
         secondary = scenario.secondary
         share = 1.0 / len(secondary.ranges)
         cells = [
@@ -90,7 +97,9 @@ def group_cells(scenario: Scenario, group: Group) -> list[Cell]:
     return [Cell(ranges=cell.ranges, weight=cell.weight / total) for cell in cells]
 
 
-def compiled_groups(scenario: Scenario) -> tuple[list[Cell], ...]:
+def compiled_groups(
+    scenario: Scenario, *, include_secondary: bool = True
+) -> tuple[list[Cell], ...]:
     """Every group of the scenario as weighted boxes (see :func:`group_cells`).
 
     >>> from cc_drake.scenarios import get_scenario
@@ -98,7 +107,10 @@ def compiled_groups(scenario: Scenario) -> tuple[list[Cell], ...]:
     >>> [cell.ranges["lateral_friction"] for cell in group_0 + group_1]
     [[0.1, 0.28], [0.82, 1.0]]
     """
-    return tuple(group_cells(scenario, group) for group in scenario.groups)
+    return tuple(
+        group_cells(scenario, group, include_secondary=include_secondary)
+        for group in scenario.groups
+    )
 
 
 def varying_factors(scenario: Scenario) -> list[str]:
@@ -108,8 +120,6 @@ def varying_factors(scenario: Scenario) -> list[str]:
     >>> varying_factors(get_scenario("rq4/mass/size"))
     ['mass', 'size']
     """
-    from cc_drake.factors import FACTOR_NAMES
-
     named = set()
     for cells in compiled_groups(scenario):
         for cell in cells:

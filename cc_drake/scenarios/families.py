@@ -6,9 +6,22 @@ Built-in names (stable; used by the experiment runner and the CLI):
 ``rq1/F``              factor F over its full range: thirds (RQ1)
 ``rq2/F/C/K``          granularity chain C in {L, R}, level K >= 0; paper: 0..6
 ``rq3/F/J``            gap level J >= 0; paper: 0..4
-``rq4/M/S``            main factor M as RQ1, secondary S randomised (RQ4)
+``rq4/M/S``            main factor M as RQ1, secondary S balanced across groups (RQ4)
 ``rq5/CN``             causal clustering N in 1..6, shipped as ``data/rq5_CN.yaml``
 =====================  ==========================================================
+
+What each research question runs (:func:`scenarios_for`, in this order):
+
+- rq1: ``rq1/F`` for every factor F (``FACTOR_NAMES`` order).
+- rq2: per factor, the **F cell** ``rq1/F``, then chain L levels 1..6, then
+  chain R levels 1..6 (13 cells). Level 0 of either chain has exactly the
+  RQ1 ranges, so it is run once, as ``rq1/F``: it is level 0 of both chains
+  and the paper's "F" row. ``rq2/F/L/0`` and ``rq2/F/R/0`` remain valid names
+  of the same ranges.
+- rq3: per factor, the F cell ``rq1/F`` (gap level 0 is also the RQ1 split),
+  then gap levels 1..4 (5 cells).
+- rq4: the paper's 18 (main, secondary) pairs, row by row.
+- rq5: C1..C6.
 
 Orientation: every family is built over a factor's range *as the paper writes
 it*, from ``a`` to ``b``: [a, b] = the full range of SPEC §4, except gravity,
@@ -21,12 +34,14 @@ paper's tables.
 from __future__ import annotations
 
 import functools
+import numbers
 import re
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable
 from importlib import resources
 
 from cc_drake.factors import FACTOR_NAMES, FACTOR_RANGES
-from cc_drake.scenarios.model import Cell, Group, Scenario, Secondary, scenario_from_yaml
+from cc_drake.scenarios.io import scenario_from_yaml
+from cc_drake.scenarios.model import Cell, Group, Scenario, Secondary
 from cc_drake.scenarios.validation import validate_scenario
 
 RESEARCH_QUESTIONS: tuple[str, ...] = ("rq1", "rq2", "rq3", "rq4", "rq5")
@@ -38,10 +53,13 @@ PAPER_ENDS: dict[str, tuple[float, float]] = {
 """Each factor's range ``(a, b)`` in the paper's writing order (gravity reversed)."""
 
 CHAINS: tuple[str, ...] = ("L", "R")
+"""RQ2's granularity chains: refine the left (L) or the right (R) group."""
 RQ2_LEVELS: tuple[int, ...] = tuple(range(7))
-"""The granularity levels the paper ran; its table reports level 6."""
+"""The granularity levels the paper ran, 0..6; its table reports level 6.
+Level 0 (the RQ1 split, the same for both chains) is run as the F cell ``rq1/F``."""
 RQ3_LEVELS: tuple[int, ...] = tuple(range(5))
-"""The gap levels the paper ran; its table reports level 4."""
+"""The gap levels the paper ran, 0..4; its table reports level 4.
+Level 0 (the RQ1 split) is run as the F cell ``rq1/F``."""
 
 RQ4_PAIRS: tuple[tuple[str, str], ...] = tuple(
     (main, secondary)
@@ -168,8 +186,9 @@ def gap_scenario(factor: str, level: int) -> Scenario:
 
 
 def multiple_factor_scenario(main: str, secondary: str) -> Scenario:
-    """RQ4: ``main`` as in RQ1, plus ``secondary`` drawn per object from one of
-    its two RQ1 ranges at random ("rq4/M/S")."""
+    """RQ4: ``main`` as in RQ1, plus ``secondary`` from its two RQ1 ranges, split
+    evenly within each group, the same values in both groups ("rq4/M/S"; the
+    balancing is :func:`cc_drake.scenarios.draw_secondary`)."""
     _check_factor(main)
     _check_factor(secondary)
     if (main, secondary) not in RQ4_PAIRS:
@@ -183,8 +202,9 @@ def multiple_factor_scenario(main: str, secondary: str) -> Scenario:
         name=f"rq4/{main}/{secondary}",
         description=(
             f"RQ4 multiple factors: {main} in {_text(main_intervals[0])} (group 0) vs "
-            f"{_text(main_intervals[1])} (group 1); {secondary} drawn per object from "
-            f"{_text(secondary_intervals[0])} or {_text(secondary_intervals[1])} at random"
+            f"{_text(main_intervals[1])} (group 1); {secondary} in "
+            f"{_text(secondary_intervals[0])} or {_text(secondary_intervals[1])}, "
+            "balanced across the groups"
         ),
         groups=[Group(cells=[Cell(ranges={main: _as_range(i)})]) for i in main_intervals],
         secondary=Secondary(
@@ -245,57 +265,156 @@ def get_scenario(name: str) -> Scenario:
     )
 
 
-def scenario_names(rq: str | None = None) -> list[str]:
-    """The built-in names of one research question (or all), paper levels only."""
-    if rq is None:
-        return [name for question in RESEARCH_QUESTIONS for name in scenario_names(question)]
-    names = {
-        "rq1": [f"rq1/{f}" for f in FACTOR_NAMES],
-        "rq2": [f"rq2/{f}/{c}/{k}" for f in FACTOR_NAMES for c in CHAINS for k in RQ2_LEVELS],
-        "rq3": [f"rq3/{f}/{j}" for f in FACTOR_NAMES for j in RQ3_LEVELS],
-        "rq4": [f"rq4/{main}/{secondary}" for main, secondary in RQ4_PAIRS],
-        "rq5": [f"rq5/{clustering}" for clustering in RQ5_CLUSTERINGS],
-    }
-    if rq not in names:
-        raise ValueError(f"rq = {rq!r} is invalid: must be one of {list(RESEARCH_QUESTIONS)}")
-    return names[rq]
+def _builtin_names() -> list[str]:
+    """Every built-in name at the paper's levels, level-0 aliases included."""
+    return [
+        *(f"rq1/{f}" for f in FACTOR_NAMES),
+        *(f"rq2/{f}/{c}/{k}" for f in FACTOR_NAMES for c in CHAINS for k in RQ2_LEVELS),
+        *(f"rq3/{f}/{j}" for f in FACTOR_NAMES for j in RQ3_LEVELS),
+        *(f"rq4/{main}/{secondary}" for main, secondary in RQ4_PAIRS),
+        *(f"rq5/{clustering}" for clustering in RQ5_CLUSTERINGS),
+    ]
 
 
-def scenarios_for(
-    rq: str, factor: str | None = None, *, levels: Sequence[int] | None = None
-) -> list[Scenario]:
-    """The scenarios of one research question's table, for the experiment runner.
+def _chosen_levels(rq: str, levels: Iterable[int] | None) -> set[int]:
+    allowed = {"rq2": RQ2_LEVELS, "rq3": RQ3_LEVELS}.get(rq)
+    if levels is None:
+        return set(allowed or ())
+    if allowed is None:
+        raise ValueError(f"{rq}: levels = {levels!r} is invalid: only rq2 and rq3 have levels")
+    if isinstance(levels, (str, bytes)) or not isinstance(levels, Iterable):
+        raise ValueError(
+            f"{rq}: levels = {levels!r} is invalid: give a list of levels, e.g. [0, 6]"
+        )
+    chosen = list(levels)
+    if not chosen:
+        raise ValueError(f"{rq}: levels = {chosen!r} is invalid: give at least one level")
+    for level in chosen:
+        if isinstance(level, bool) or not isinstance(level, numbers.Integral):
+            raise ValueError(f"{rq}: level {level!r} is invalid: levels are integers")
+        if level not in allowed:
+            raise ValueError(
+                f"{rq}: level {level!r} is invalid: the paper ran levels "
+                f"{allowed[0]}..{allowed[-1]} (0 is the F cell rq1/<factor>)"
+            )
+    return {int(level) for level in chosen}
 
-    Args:
-        rq: "rq1" .. "rq5".
-        factor: keep only scenarios whose main factor is this one (not for rq5,
-            whose clusterings have no single main factor).
-        levels: rq2/rq3 only: the levels to run; default the paper's table
-            (rq2: level 6 of chains L and R; rq3: level 4).
 
-    Returns:
-        Scenarios in the paper's order: factor (``FACTOR_NAMES``) first, then
-        chain and level (rq2), level (rq3) or secondary factor (rq4).
+def _chosen_chains(rq: str, chains: Iterable[str] | None) -> set[str]:
+    if chains is None:
+        return set(CHAINS) if rq == "rq2" else set()
+    if rq != "rq2":
+        raise ValueError(f"{rq}: chains = {chains!r} is invalid: only rq2 has chains")
+    if isinstance(chains, (str, bytes)) or not isinstance(chains, Iterable):
+        raise ValueError(f"rq2: chains = {chains!r} is invalid: give a list of chains, e.g. ['L']")
+    chosen = list(chains)
+    if not chosen:
+        raise ValueError(f"rq2: chains = {chosen!r} is invalid: give at least one chain")
+    for chain in chosen:
+        if chain not in CHAINS:
+            raise ValueError(f"rq2: chain {chain!r} is invalid: must be one of {list(CHAINS)}")
+    return set(chosen)
+
+
+def _factor_cells(rq: str, factor: str, levels: set[int], chains: set[str]) -> list[str]:
+    """The cells of one factor: the F cell (level 0) first, then the levels."""
+    names = [f"rq1/{factor}"] if 0 in levels else []
+    if rq == "rq2":
+        names += [
+            f"rq2/{factor}/{chain}/{level}"
+            for chain in CHAINS
+            if chain in chains
+            for level in RQ2_LEVELS[1:]
+            if level in levels
+        ]
+    else:
+        names += [f"rq3/{factor}/{level}" for level in RQ3_LEVELS[1:] if level in levels]
+    return names
+
+
+def scenario_names(
+    rq: str | None = None,
+    factor: str | None = None,
+    *,
+    levels: Iterable[int] | None = None,
+    chains: Iterable[str] | None = None,
+) -> list[str]:
+    """The names :func:`scenarios_for` runs, in its order (same arguments).
+
+    Without ``rq``: every built-in name at the paper's levels, for listing
+    (``cc-drake dag --list``), including the level-0 names ``rq2/F/C/0`` and
+    ``rq3/F/0`` that :func:`scenarios_for` runs as ``rq1/F``.
+
+    >>> scenario_names("rq3", "mass")
+    ['rq1/mass', 'rq3/mass/1', 'rq3/mass/2', 'rq3/mass/3', 'rq3/mass/4']
+    >>> scenario_names("rq2", "size", levels=[6, 0], chains=["R"])
+    ['rq1/size', 'rq2/size/R/6']
+
+    Raises:
+        ValueError: an unknown rq, factor, level or chain, or levels/chains
+            for a research question without them; the message names the value.
     """
+    if rq is None:
+        if factor is not None or levels is not None or chains is not None:
+            raise ValueError(
+                f"scenario_names: factor = {factor!r}, levels = {levels!r}, chains = "
+                f"{chains!r} is invalid without rq: give rq too"
+            )
+        return _builtin_names()
     if rq not in RESEARCH_QUESTIONS:
         raise ValueError(f"rq = {rq!r} is invalid: must be one of {list(RESEARCH_QUESTIONS)}")
     if factor is not None:
         _check_factor(factor)
         if rq == "rq5":
             raise ValueError("rq5: factor is invalid: the clusterings have no single main factor")
-    if levels is not None and rq not in ("rq2", "rq3"):
-        raise ValueError(
-            f"{rq}: levels = {list(levels)!r} is invalid: only rq2 and rq3 have levels"
-        )
+    chosen_levels = _chosen_levels(rq, levels)
+    chosen_chains = _chosen_chains(rq, chains)
     factors = FACTOR_NAMES if factor is None else (factor,)
     if rq == "rq1":
-        return [full_range_scenario(f) for f in factors]
-    if rq == "rq2":
-        chosen = (6,) if levels is None else tuple(levels)
-        return [granularity_scenario(f, c, k) for f in factors for c in CHAINS for k in chosen]
-    if rq == "rq3":
-        chosen = (4,) if levels is None else tuple(levels)
-        return [gap_scenario(f, j) for f in factors for j in chosen]
+        return [f"rq1/{f}" for f in factors]
+    if rq in ("rq2", "rq3"):
+        return [
+            name for f in factors for name in _factor_cells(rq, f, chosen_levels, chosen_chains)
+        ]
     if rq == "rq4":
-        return [multiple_factor_scenario(m, s) for m, s in RQ4_PAIRS if m in factors]
-    return [causal_scenario(clustering) for clustering in RQ5_CLUSTERINGS]
+        return [f"rq4/{m}/{s}" for m, s in RQ4_PAIRS if m in factors]
+    return [f"rq5/{clustering}" for clustering in RQ5_CLUSTERINGS]
+
+
+def scenarios_for(
+    rq: str,
+    factor: str | None = None,
+    *,
+    levels: Iterable[int] | None = None,
+    chains: Iterable[str] | None = None,
+) -> list[Scenario]:
+    """Every cell the paper ran for one research question, for the experiment runner.
+
+    Args:
+        rq: "rq1" .. "rq5".
+        factor: keep only the cells whose main factor is this one (not for
+            rq5, whose clusterings have no single main factor).
+        levels: rq2/rq3 only: a subset of the paper's levels (rq2: 0..6,
+            rq3: 0..4), in any order; 0 selects the F cell ``rq1/<factor>``.
+            Default: all of them.
+        chains: rq2 only: a subset of ("L", "R"). Default: both. The F cell
+            is level 0 of both chains, so ``levels`` alone decides it.
+
+    Returns:
+        Fresh, validated scenarios in the paper's order, as
+        :func:`scenario_names` lists them: factor (``FACTOR_NAMES``) first,
+        then the F cell, chain L levels 1..6, chain R levels 1..6 (rq2); the
+        F cell, gap levels 1..4 (rq3); the secondary factor (rq4).
+
+    >>> [s.name for s in scenarios_for("rq2", "mass", levels=[0, 6])]
+    ['rq1/mass', 'rq2/mass/L/6', 'rq2/mass/R/6']
+
+    Raises:
+        ValueError: as :func:`scenario_names`.
+    """
+    if rq is None:
+        raise ValueError(
+            f"scenarios_for: rq = None is invalid: give one of {list(RESEARCH_QUESTIONS)}"
+        )
+    names = scenario_names(rq, factor, levels=levels, chains=chains)
+    return [get_scenario(name) for name in names]

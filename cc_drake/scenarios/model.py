@@ -1,10 +1,12 @@
-"""Scenario data: dataclasses read from and written to YAML (SPEC §8).
+"""Scenario data: the dataclasses of a scenario, and nothing else (SPEC §8).
 
 A :class:`Scenario` says which objects an experiment uses: the factor values
-of each object and the group (0 or 1) it belongs to. It is plain data, loaded
-with Drake's ``yaml_load_typed`` and written with ``yaml_dump_typed``, and it
-is validated (:func:`cc_drake.scenarios.validation.validate_scenario`) every
-time it is loaded or generated.
+of each object and the group (0 or 1) it belongs to. It is plain data: read
+and written as YAML by :mod:`cc_drake.scenarios.io` (Drake's
+``yaml_load_typed`` / ``yaml_dump_typed``), checked by
+:mod:`cc_drake.scenarios.validation` every time it is loaded or generated.
+This module imports no other module of the package, so every other module
+can import it.
 
 The two ways to say what a group holds:
 
@@ -17,20 +19,15 @@ The two ways to say what a group holds:
   match these values: objects of the model that match neither group are not
   used (the paper's "objects drawn in L2 are not used").
 
-A ``secondary`` factor (RQ4) is drawn for every object of both groups from one
-of its ranges chosen uniformly at random: noise that hides the main factor.
+A ``secondary`` factor (RQ4) is set for every object of both groups, from its
+ranges in equal shares, and balanced across the groups: noise that hides the
+main factor (see :mod:`cc_drake.scenarios.sampling`).
 
 This module deliberately does not use ``from __future__ import annotations``:
 Drake's YAML loader reads the field types of the dataclasses at run time.
 """
 
 import dataclasses
-import os
-import re
-from pathlib import Path
-
-import yaml
-from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
 
 
 @dataclasses.dataclass
@@ -67,12 +64,15 @@ class Group:
 
 @dataclasses.dataclass
 class Secondary:
-    """A factor drawn at random for every object (RQ4's secondary factor).
+    """A factor set for every object of both groups (RQ4's secondary factor).
 
     Attributes:
         factor: the factor's name; it must not be named by the groups.
-        ranges: the ranges ``[low, high]`` it is drawn from; each object picks
-            one uniformly at random (seeded), then a value uniformly in it.
+        ranges: the ranges ``[low, high]`` it is drawn from. In every set the
+            objects of a group are split between the ranges in shares as equal
+            as the group's size allows, each value uniform in its range, and
+            groups of equal size get the same values in the same order (see
+            :func:`cc_drake.scenarios.sampling.draw_secondary`).
     """
 
     factor: str = ""
@@ -137,7 +137,8 @@ class Scenario:
         name: a stable name, e.g. "rq1/mass", "rq5/C2".
         description: one human sentence.
         groups: exactly two groups; group 1 is the positive class of F1.
-        secondary: an optional factor drawn at random for every object (RQ4).
+        secondary: an optional factor set for every object, balanced across
+            the groups (RQ4).
         causal_model: an optional additive-noise model (RQ5); its groups use
             ``when``.
         seed: the default seed of :func:`cc_drake.scenarios.sample_object_sets`
@@ -152,81 +153,3 @@ class Scenario:
     causal_model: CausalModel | None = None
     seed: int = 0
     objects: ObjectCounts = dataclasses.field(default_factory=ObjectCounts)
-
-
-def scenario_from_yaml(text: str, *, source: str = "<yaml text>") -> Scenario:
-    """Parse and validate a scenario from YAML text.
-
-    Raises:
-        ValueError: on YAML that does not fit the schema or a scenario that
-            fails validation; the message names the field and the value.
-    """
-    from cc_drake.scenarios.validation import validate_scenario
-
-    try:
-        scenario = yaml_load_typed(schema=Scenario, data=text)
-    except (yaml.YAMLError, RuntimeError, TypeError, ValueError, AttributeError) as error:
-        raise ValueError(f"scenario {source}: {error}{_locate(str(error), text)}") from None
-    validate_scenario(scenario)
-    return scenario
-
-
-def _locate(message: str, text: str) -> str:
-    """Where a value quoted at the end of a loader message appears in the YAML.
-
-    Drake's loader names the field for most type errors, but a failed number
-    conversion (``invalid literal for int() with base 10: 'seven'``) names
-    only the value: point at the line holding it.
-    """
-    match = re.search(r"'([^']+)'$", message)
-    if match is None:
-        return ""
-    for number, line in enumerate(text.splitlines(), start=1):
-        if match.group(1) in line:
-            return f" (line {number}: {line.strip()!r})"
-    return ""
-
-
-def read_scenario(path: str | os.PathLike) -> Scenario:
-    """Read and validate a scenario YAML file."""
-    path = Path(path)
-    return scenario_from_yaml(path.read_text(encoding="utf-8"), source=str(path))
-
-
-def scenario_to_yaml(scenario: Scenario) -> str:
-    """The scenario as YAML text (the inverse of :func:`scenario_from_yaml`)."""
-    return yaml_dump_typed(scenario)
-
-
-def write_scenario(scenario: Scenario, path: str | os.PathLike) -> Path:
-    """Write the scenario as a YAML file; returns the path written."""
-    path = Path(path)
-    path.write_text(scenario_to_yaml(scenario), encoding="utf-8")
-    return path
-
-
-def load_scenario(spec: str | os.PathLike) -> Scenario:
-    """A scenario from a built-in name, a YAML file path or YAML text.
-
-    ``spec`` is tried in that order: a built-in name such as "rq1/mass" or
-    "rq5/C1" (see :func:`cc_drake.scenarios.scenario_names`), then an existing
-    file, then, if it holds a newline or a ``:``, YAML text.
-
-    Raises:
-        ValueError: unknown name, invalid YAML or an invalid scenario.
-        FileNotFoundError: ``spec`` looks like a path (ends in .yaml/.yml) but
-            the file does not exist.
-    """
-    from cc_drake.scenarios.families import get_scenario, is_builtin_name
-
-    text = os.fspath(spec)
-    if is_builtin_name(text):
-        return get_scenario(text)
-    path = Path(text)
-    if "\n" not in text and path.is_file():
-        return read_scenario(path)
-    if text.endswith((".yaml", ".yml")):
-        raise FileNotFoundError(f"scenario file not found: {text}")
-    if "\n" in text or ":" in text:
-        return scenario_from_yaml(text)
-    return get_scenario(text)  # raises a ValueError listing the known names

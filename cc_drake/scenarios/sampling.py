@@ -1,11 +1,20 @@
 """Draw the fit, evaluation and test objects of a scenario (SPEC §6, §8).
 
 Seeding: one ``numpy.random.SeedSequence(seed)`` is spawned into one child per
-set (fit, eval, test) and each of those into one child per group, so the three
-sets are independent draws, and changing the size of one set or group leaves
-the objects of the others unchanged. Within a group, object ``i`` uses row
-``i`` of one uniform array, so the first ``n`` objects do not depend on how
-many follow. Nothing is seeded globally.
+set (fit, eval, test) and each of those into three: one per group and one for
+the set's secondary factor (RQ4). So the three sets are independent draws, and
+changing the size of one set or group leaves the objects of the others
+unchanged. Within a group, object ``i`` uses row ``i`` of one uniform array,
+so the first ``n`` objects do not depend on how many follow. Nothing is seeded
+globally.
+
+The secondary factor (RQ4) is balanced across the groups, as the paper's
+secondary factor "maintains the same order with respect to each main causal
+factor": it is drawn once per set (:func:`draw_secondary`) and object ``i`` of
+either group gets value ``i``. Groups of equal size therefore get the same
+secondary values in the same order, and every group, whatever its size, splits
+between the secondary's ranges as equally as its size allows. The secondary
+then carries no information about the group: only the main factor does.
 """
 
 from __future__ import annotations
@@ -17,7 +26,7 @@ import numpy as np
 
 from cc_drake.factors import FACTOR_NAMES, Factors
 from cc_drake.scenarios.cells import compiled_groups
-from cc_drake.scenarios.model import Cell, Scenario
+from cc_drake.scenarios.model import Cell, Scenario, Secondary
 from cc_drake.scenarios.validation import validate_scenario
 
 SET_NAMES: tuple[str, ...] = ("fit", "eval", "test")
@@ -93,6 +102,13 @@ def draw_from_cells(cells: Sequence[Cell], count: int, rng: np.random.Generator)
     Returns:
         ``count`` objects; factors no cell names stay at their defaults.
     """
+    return [Factors(**values) for values in _cell_values(cells, count, rng)]
+
+
+def _cell_values(
+    cells: Sequence[Cell], count: int, rng: np.random.Generator
+) -> list[dict[str, float]]:
+    """The factor values :func:`draw_from_cells` sets, one dict per object."""
     weights = np.array([cell.weight for cell in cells], dtype=float)
     edges = np.cumsum(weights / weights.sum())
     uniform = rng.random((count, 1 + len(FACTOR_NAMES)))
@@ -104,8 +120,53 @@ def draw_from_cells(cells: Sequence[Cell], count: int, rng: np.random.Generator)
             if name in cells[cell_index].ranges:
                 low, high = cells[cell_index].ranges[name]
                 values[name] = low + row[column] * (high - low)
-        objects.append(Factors(**values))
+        objects.append(values)
     return objects
+
+
+def draw_secondary(secondary: Secondary, count: int, rng: np.random.Generator) -> np.ndarray:
+    """``count`` values of the secondary factor, balanced over its K ranges.
+
+    The values come in permuted blocks: objects ``0..K-1`` take each range
+    once, in a random order, objects ``K..2K-1`` again in a new random order,
+    and so on; each value is uniform in its range. So the first ``n`` values,
+    for every ``n``, hold each range ``n // K`` or ``n // K + 1`` times (as
+    equal a split as ``n`` allows), which is what lets two groups of different
+    sizes share one draw: each group takes the first values, as many as it has
+    objects. Block ``b`` uses row ``b`` of one (ceil(count / K), 2K) uniform
+    array (the order of its first K columns is the block's order of ranges,
+    the last K columns the positions in the ranges), so the first values do not
+    depend on ``count``.
+
+    Args:
+        secondary: the factor and its ranges ``[low, high]``.
+        count: how many values (the larger group of the set).
+        rng: the set's secondary generator.
+
+    Returns:
+        (count,) float array of values in the factor's SI unit.
+
+    Raises:
+        ValueError: ``count`` is not an integer >= 0, or no ranges are given.
+
+    >>> secondary = Secondary(factor="size", ranges=[[0.05, 0.06], [0.09, 0.1]])
+    >>> values = draw_secondary(secondary, 5, np.random.default_rng(0))
+    >>> [int(value > 0.075) for value in values]
+    [1, 0, 0, 1, 0]
+    """
+    if isinstance(count, bool) or not isinstance(count, (int, np.integer)) or count < 0:
+        raise ValueError(f"draw_secondary: count = {count!r} is invalid: must be an integer >= 0")
+    if not secondary.ranges:
+        raise ValueError(
+            f"draw_secondary: secondary.ranges = {secondary.ranges!r} is invalid: give a range"
+        )
+    ranges = np.array(secondary.ranges, dtype=float)
+    size = len(ranges)
+    uniform = rng.random((-(-count // size), 2 * size))
+    order = np.argsort(uniform[:, :size], axis=1, kind="stable").reshape(-1)[:count]
+    position = uniform[:, size:].reshape(-1)[:count]
+    low, high = ranges[order, 0], ranges[order, 1]
+    return low + position * (high - low)
 
 
 def sample_object_sets(
@@ -141,24 +202,43 @@ def sample_object_sets(
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise ValueError(f"sample_object_sets: seed = {seed!r} is invalid: must be an integer >= 0")
     requested = {"fit": fit, "eval": eval, "test": test}
-    groups = compiled_groups(scenario)
-    set_seeds = np.random.SeedSequence(int(seed)).spawn(len(SET_NAMES))
-    drawn = {}
-    for set_name, set_seed in zip(SET_NAMES, set_seeds, strict=True):
-        counts = requested[set_name]
-        counts = _check_counts(
-            set_name, getattr(scenario.objects, set_name) if counts is None else counts
+    counts = {
+        set_name: _check_counts(
+            set_name, getattr(scenario.objects, set_name) if size is None else size
         )
-        factors: list[Factors] = []
-        labels: list[int] = []
-        for label, (cells, count, group_seed) in enumerate(
-            zip(groups, counts, set_seed.spawn(2), strict=True)
-        ):
-            factors += draw_from_cells(cells, count, np.random.default_rng(group_seed))
-            labels += [label] * count
-        drawn[set_name] = LabelledObjects(factors=tuple(factors), labels=np.array(labels))
+        for set_name, size in requested.items()
+    }
+    set_seeds = np.random.SeedSequence(int(seed)).spawn(len(SET_NAMES))
+    drawn = {
+        set_name: _draw_set(scenario, counts[set_name], set_seed)
+        for set_name, set_seed in zip(SET_NAMES, set_seeds, strict=True)
+    }
     _check_disjoint(scenario, drawn)
     return ObjectSets(**drawn, seed=int(seed))
+
+
+def _draw_set(
+    scenario: Scenario, counts: tuple[int, int], set_seed: np.random.SeedSequence
+) -> LabelledObjects:
+    """One set: group 0's objects, then group 1's, the secondary shared by both."""
+    group_seeds = set_seed.spawn(3)  # group 0, group 1, the secondary factor
+    shared: dict[str, np.ndarray] = {}
+    if scenario.secondary is not None:
+        rng = np.random.default_rng(group_seeds[2])
+        shared[scenario.secondary.factor] = draw_secondary(scenario.secondary, max(counts), rng)
+    factors: list[Factors] = []
+    labels: list[int] = []
+    groups = compiled_groups(scenario, include_secondary=False)
+    for label, (cells, count, group_seed) in enumerate(
+        zip(groups, counts, group_seeds[:2], strict=True)
+    ):
+        for index, values in enumerate(
+            _cell_values(cells, count, np.random.default_rng(group_seed))
+        ):
+            values.update({name: float(column[index]) for name, column in shared.items()})
+            factors.append(Factors(**values))
+        labels += [label] * count
+    return LabelledObjects(factors=tuple(factors), labels=np.array(labels))
 
 
 def _check_disjoint(scenario: Scenario, drawn: dict[str, LabelledObjects]) -> None:

@@ -12,6 +12,7 @@ import math
 from collections.abc import Sequence
 
 from cc_drake.factors import FACTOR_NAMES, FACTOR_RANGES, Factors
+from cc_drake.scenarios.cells import causal_joint, compiled_groups
 from cc_drake.scenarios.model import CausalModel, Group, Scenario
 
 
@@ -139,8 +140,6 @@ def _check_causal_model(check: _Checker, model: CausalModel) -> None:
         if len(set(variable.noise)) != len(variable.noise):
             check.fail(f"{where}.noise", variable.noise, "noise values must be distinct")
         seen.append(variable.factor)
-    from cc_drake.scenarios.cells import causal_joint
-
     try:
         causal_joint(model)
     except ValueError as error:
@@ -173,8 +172,6 @@ def _check_secondary(check: _Checker, scenario: Scenario) -> None:
 
 def _check_compiled(check: _Checker, scenario: Scenario) -> None:
     """No empty group after conditioning; no box shared by both groups."""
-    from cc_drake.scenarios.cells import compiled_groups
-
     groups = compiled_groups(scenario)
     for number, cells in enumerate(groups):
         if not cells:

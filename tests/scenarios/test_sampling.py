@@ -10,9 +10,12 @@ from cc_drake.scenarios import (
     Group,
     LabelledObjects,
     Scenario,
+    Secondary,
     compiled_groups,
+    draw_secondary,
     get_scenario,
     sample_object_sets,
+    scenario_names,
 )
 
 DEFAULTS = Factors().as_dict()
@@ -83,17 +86,126 @@ def test_values_are_uniform_within_the_range():
     assert stats.kstest(values, stats.uniform(loc=low, scale=high - low).cdf).pvalue > 0.01
 
 
-def test_rq4_secondary_is_drawn_from_both_ranges_in_both_groups():
-    scenario = get_scenario("rq4/size/lateral_friction")
-    sets = sample_object_sets(scenario, seed=4, fit=(400, 400))
-    ranges = scenario.secondary.ranges
-    chosen = np.array([index_of(f.lateral_friction, ranges) for f in sets.fit.factors])
+SEEDS = range(4)
+UNEQUAL = {"fit": (7, 4), "eval": (3, 8), "test": (1, 2)}
+
+
+def split_by_group(scenario, objects):
+    """Per group: the secondary's values and their 1-based range indices, in order."""
+    factor, ranges = scenario.secondary.factor, scenario.secondary.ranges
+    groups = []
     for label in (0, 1):
-        share = np.mean(chosen[sets.fit.labels == label] == 2)
-        assert abs(share - 0.5) < 3 * np.sqrt(0.25 / 400)
-    main_ranges = [group.cells[0].ranges["size"] for group in scenario.groups]
-    for factors, label in zip(sets.fit.factors, sets.fit.labels, strict=True):
-        assert index_of(factors.size, main_ranges) == label + 1
+        values = [
+            getattr(f, factor)
+            for f, g in zip(objects.factors, objects.labels, strict=True)
+            if g == label
+        ]
+        groups.append((values, [index_of(value, ranges) for value in values]))
+    return groups
+
+
+def assert_main_factor_in_its_group(scenario, objects):
+    (main,) = scenario.groups[0].cells[0].ranges
+    main_ranges = [group.cells[0].ranges[main] for group in scenario.groups]
+    for factors, label in zip(objects.factors, objects.labels, strict=True):
+        assert index_of(getattr(factors, main), main_ranges) == label + 1
+
+
+@pytest.mark.parametrize("name", scenario_names("rq4"))
+def test_rq4_equal_groups_get_the_same_secondary_values_in_the_same_order(name):
+    scenario = get_scenario(name)
+    for seed in SEEDS:
+        sets = sample_object_sets(scenario, seed=seed)
+        for objects in (sets.fit, sets.eval, sets.test):
+            (values_0, indices_0), (values_1, indices_1) = split_by_group(scenario, objects)
+            assert values_0 == values_1
+            assert sorted(indices_0) == [1] * 5 + [2] * 5
+            assert_main_factor_in_its_group(scenario, objects)
+
+
+@pytest.mark.parametrize("name", scenario_names("rq4"))
+def test_rq4_unequal_groups_split_the_secondary_as_equally_as_their_sizes_allow(name):
+    scenario = get_scenario(name)
+    for seed in SEEDS:
+        sets = sample_object_sets(scenario, seed=seed, **UNEQUAL)
+        for objects in (sets.fit, sets.eval, sets.test):
+            groups = split_by_group(scenario, objects)
+            for _, indices in groups:
+                counts = [indices.count(index) for index in (1, 2)]
+                assert max(counts) - min(counts) <= 1, (name, seed, indices)
+            (values_0, _), (values_1, _) = groups
+            shared = min(len(values_0), len(values_1))
+            assert values_0[:shared] == values_1[:shared]
+            assert_main_factor_in_its_group(scenario, objects)
+
+
+def test_rq4_secondary_order_is_random_and_values_uniform_in_their_range():
+    scenario = get_scenario("rq4/size/lateral_friction")
+    first = []
+    for seed in range(200):
+        sets = sample_object_sets(scenario, seed=seed, fit=(2, 2), eval=(1, 1), test=(1, 1))
+        first.append(split_by_group(scenario, sets.fit)[0][1][0])
+    assert abs(np.mean(np.array(first) == 2) - 0.5) < 3 * np.sqrt(0.25 / 200)
+    sets = sample_object_sets(scenario, seed=4, fit=(4000, 4000))
+    (values, indices), _ = split_by_group(scenario, sets.fit)
+    for index, (low, high) in enumerate(scenario.secondary.ranges, start=1):
+        inside = [value for value, i in zip(values, indices, strict=True) if i == index]
+        assert len(inside) == 2000
+        assert stats.kstest(inside, stats.uniform(loc=low, scale=high - low).cdf).pvalue > 0.01
+
+
+def test_a_secondary_with_three_ranges_is_balanced_too():
+    scenario = Scenario(
+        name="three",
+        groups=[
+            Group(cells=[Cell(ranges={"mass": [0.01, 0.1]})]),
+            Group(cells=[Cell(ranges={"mass": [0.4, 0.5]})]),
+        ],
+        secondary=Secondary(factor="gravity", ranges=[[-11.5, -9.0], [-7.0, -5.0], [-3.0, -1.0]]),
+    )
+    for seed in SEEDS:
+        sets = sample_object_sets(scenario, seed=seed, fit=(7, 7), eval=(5, 9), test=(3, 1))
+        for objects in (sets.fit, sets.eval, sets.test):
+            for _, indices in split_by_group(scenario, objects):
+                counts = [indices.count(index) for index in (1, 2, 3)]
+                assert max(counts) - min(counts) <= 1, (seed, indices)
+        (values_0, _), (values_1, _) = split_by_group(scenario, sets.fit)
+        assert values_0 == values_1
+
+
+def test_growing_one_rq4_group_leaves_the_other_and_the_first_objects_unchanged():
+    scenario = get_scenario("rq4/gravity/spinning_friction")
+    small = sample_object_sets(scenario, seed=6, fit=(3, 3))
+    large = sample_object_sets(scenario, seed=6, fit=(3, 8))
+    assert large.fit.factors[:6] == small.fit.factors
+    assert large.eval.factors == small.eval.factors
+
+
+def test_compiled_groups_can_leave_the_secondary_out():
+    scenario = get_scenario("rq4/mass/size")
+    crossed = compiled_groups(scenario)
+    alone = compiled_groups(scenario, include_secondary=False)
+    assert [len(cells) for cells in crossed] == [2, 2]
+    assert [[cell.ranges for cell in cells] for cells in alone] == [
+        [group.cells[0].ranges] for group in scenario.groups
+    ]
+    assert [cell.weight for cell in crossed[0]] == [0.5, 0.5]
+
+
+def test_draw_secondary_splits_every_prefix_as_equally_as_possible():
+    secondary = Secondary(factor="size", ranges=[[0.05, 0.06], [0.09, 0.1]])
+    values = draw_secondary(secondary, 11, np.random.default_rng(3))
+    assert values.shape == (11,)
+    indices = [index_of(value, secondary.ranges) for value in values]
+    for count in range(1, 12):
+        assert abs(indices[:count].count(1) - indices[:count].count(2)) <= 1
+    shorter = draw_secondary(secondary, 4, np.random.default_rng(3))
+    np.testing.assert_array_equal(shorter, values[:4])
+    assert draw_secondary(secondary, 0, np.random.default_rng(3)).shape == (0,)
+    with pytest.raises(ValueError, match=r"count = -1 is invalid"):
+        draw_secondary(secondary, -1, np.random.default_rng(3))
+    with pytest.raises(ValueError, match=r"secondary\.ranges = \[\] is invalid"):
+        draw_secondary(Secondary(factor="size"), 2, np.random.default_rng(3))
 
 
 def model_indices(name: str, *, seed: int, count: int) -> tuple[np.ndarray, np.ndarray, dict]:

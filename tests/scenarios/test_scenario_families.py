@@ -1,15 +1,20 @@
 """The generated families equal the paper's tables (SPEC §8).
 
-The expected ranges are transcribed from ``shared/reference/paper_results.json``
-(the paper's Tables 2-4 and 9), written as the paper writes them: gravity from
--1.0 towards -11.5. A generated value matches when it rounds to the printed
-value at the printed number of decimals.
+The expected ranges are read from the paper's tables as data
+(:func:`cc_drake.experiment.paper.paper_results`, Tables 2-4 and 9), written as
+the paper writes them: gravity from -1.0 towards -11.5. A generated range
+matches a printed one when each end rounds to the printed value at the number
+of decimals the paper prints in that table row.
 """
 
 import pytest
 
+from cc_drake.experiment.paper import paper_results
 from cc_drake.factors import FACTOR_NAMES
 from cc_drake.scenarios import (
+    CHAINS,
+    RQ2_LEVELS,
+    RQ3_LEVELS,
     RQ4_PAIRS,
     gap_intervals,
     get_scenario,
@@ -18,59 +23,26 @@ from cc_drake.scenarios import (
     scenarios_for,
 )
 
-RQ1 = {
-    "mass": [[0.01, 0.1733], [0.3367, 0.5]],
-    "size": [[0.05, 0.0667], [0.0833, 0.1]],
-    "lateral_friction": [[0.1, 0.4], [0.7, 1.0]],
-    "spinning_friction": [[0.001, 0.334], [0.667, 1.0]],
-    "gravity": [[-1.0, -4.5], [-8.0, -11.5]],
-}
-RQ2_LEVEL6 = {
-    "mass": {"L": [[0.01, 0.0102], [0.0104, 0.0107]], "R": [[0.4993, 0.4996], [0.4998, 0.5]]},
-    "size": {
-        "L": [[0.05, 0.05002], [0.05005, 0.05007]],
-        "R": [[0.09993, 0.09995], [0.09998, 0.1]],
-    },
-    "lateral_friction": {
-        "L": [[0.1, 0.1004], [0.1008, 0.1012]],
-        "R": [[0.9988, 0.9992], [0.9996, 1.0]],
-    },
-    "spinning_friction": {
-        "L": [[0.001, 0.0015], [0.0019, 0.0024]],
-        "R": [[0.9986, 0.9991], [0.9995, 1.0]],
-    },
-    "gravity": {
-        "L": [[-1.0, -1.0048], [-1.0096, -1.0144]],
-        "R": [[-11.4856, -11.4904], [-11.4952, -11.5]],
-    },
-}
-RQ3_LEVEL4 = {
-    "mass": [[0.01, 0.2499], [0.2601, 0.5]],
-    "size": [[0.05, 0.0745], [0.0755, 0.1]],
-    "lateral_friction": [[0.1, 0.5406], [0.5594, 1.0]],
-    "spinning_friction": [[0.001, 0.4901], [0.5109, 1.0]],
-    "gravity": [[-1.0, -6.1406], [-6.3594, -11.5]],
-}
-RQ5_RANGES = {
-    "gravity": [[-1.0, -4.5], [-8.0, -11.5]],
-    "lateral_friction": [[0.1, 0.28], [0.46, 0.64], [0.82, 1.0]],
-    "spinning_friction": [[0.001, 0.2008], [0.4006, 0.6004], [0.8002, 1.0]],
-}
-# The cells of the paper's RQ4 tables (row: main factor, column: secondary).
-RQ4_TABLE = {
-    "mass": ["size", "lateral_friction", "spinning_friction"],
-    "size": ["mass", "lateral_friction", "spinning_friction", "gravity"],
-    "lateral_friction": ["mass", "size", "spinning_friction", "gravity"],
-    "spinning_friction": ["mass", "size", "lateral_friction", "gravity"],
-    "gravity": ["size", "lateral_friction", "spinning_friction"],
-}
+PAPER = paper_results()
+PAPER_FACTORS = [factor for factor in PAPER["rq1_full_range"] if not factor.startswith("_")]
+RQ5_LETTERS = {"G": "gravity", "L": "lateral_friction", "S": "spinning_friction"}
 
 
-def assert_matches_printed(ours: list[float], printed: list[float]) -> None:
-    """``ours`` is a [low, high] range; ``printed`` the paper's pair in its order."""
-    for value, expected in zip(sorted(ours), sorted(printed), strict=True):
-        decimals = len(repr(expected).split(".")[1])
-        assert abs(value - expected) <= 0.5 * 10.0**-decimals + 1e-12, (ours, printed)
+def decimals(number: float) -> int:
+    text = repr(float(number))
+    return len(text.split(".")[1]) if "." in text else 0
+
+
+def assert_groups_match_printed(ours: list[list[float]], printed: list[list[float]]) -> None:
+    """``ours``: [low, high] ranges; ``printed``: the paper's pairs in its order.
+
+    The tolerance is half a unit of the last digit the paper prints in the row
+    (a printed 0.5 next to 0.4998 is read to 4 decimals too)."""
+    tolerance = 0.5 * 10.0 ** -max(decimals(x) for pair in printed for x in pair) + 1e-12
+    assert len(ours) == len(printed), (ours, printed)
+    for range_, pair in zip(ours, printed, strict=True):
+        for value, expected in zip(sorted(range_), sorted(pair), strict=True):
+            assert abs(value - expected) <= tolerance, (ours, printed)
 
 
 def group_ranges(name: str, factor: str) -> list[list[float]]:
@@ -79,34 +51,67 @@ def group_ranges(name: str, factor: str) -> list[list[float]]:
     return [group.cells[0].ranges[factor] for group in scenario.groups]
 
 
-@pytest.mark.parametrize("factor", FACTOR_NAMES)
-def test_rq1_groups_equal_the_paper(factor):
-    for ours, printed in zip(group_ranges(f"rq1/{factor}", factor), RQ1[factor], strict=True):
-        assert_matches_printed(ours, printed)
+def expected_rq2_cells(factor: str) -> list[str]:
+    return [f"rq1/{factor}"] + [f"rq2/{factor}/{c}/{k}" for c in ("L", "R") for k in range(1, 7)]
 
 
-@pytest.mark.parametrize("factor", FACTOR_NAMES)
-@pytest.mark.parametrize("chain", ["L", "R"])
-def test_rq2_level6_groups_equal_the_paper(factor, chain):
-    ours = group_ranges(f"rq2/{factor}/{chain}/6", factor)
-    for range_, printed in zip(ours, RQ2_LEVEL6[factor][chain], strict=True):
-        assert_matches_printed(range_, printed)
+def expected_rq3_cells(factor: str) -> list[str]:
+    return [f"rq1/{factor}"] + [f"rq3/{factor}/{j}" for j in range(1, 5)]
 
 
-@pytest.mark.parametrize("factor", FACTOR_NAMES)
-def test_rq3_level4_groups_equal_the_paper(factor):
-    ours = group_ranges(f"rq3/{factor}/4", factor)
-    for range_, printed in zip(ours, RQ3_LEVEL4[factor], strict=True):
-        assert_matches_printed(range_, printed)
+def test_the_papers_factors_are_ours_in_the_same_order():
+    assert PAPER_FACTORS == list(FACTOR_NAMES)
+    assert list(PAPER["rq2_granularity_level6"]) == PAPER_FACTORS
+    assert list(PAPER["rq3_gap_level4"]) == PAPER_FACTORS
 
 
-@pytest.mark.parametrize("clustering", ["C1", "C2", "C3", "C4", "C5", "C6"])
-def test_rq5_ranges_equal_the_paper(clustering):
-    model = get_scenario(f"rq5/{clustering}").causal_model
-    for variable in model.variables:
-        printed = RQ5_RANGES[variable.factor]
-        for ours, expected in zip(variable.ranges, printed, strict=True):
-            assert_matches_printed(ours, expected)
+def test_rq1_cells_and_groups_equal_the_paper():
+    assert scenario_names("rq1") == [f"rq1/{factor}" for factor in PAPER_FACTORS]
+    for factor in PAPER_FACTORS:
+        printed = PAPER["rq1_full_range"][factor]["groups"]
+        assert_groups_match_printed(group_ranges(f"rq1/{factor}", factor), printed)
+
+
+def test_rq2_cells_and_level6_groups_equal_the_paper():
+    names = scenario_names("rq2")
+    assert names == [name for factor in PAPER_FACTORS for name in expected_rq2_cells(factor)]
+    for factor, chains in PAPER["rq2_granularity_level6"].items():
+        assert list(chains) == list(CHAINS)
+        for chain, entry in chains.items():
+            name = f"rq2/{factor}/{chain}/{max(RQ2_LEVELS)}"
+            assert name in names
+            assert_groups_match_printed(group_ranges(name, factor), entry["groups"])
+
+
+def test_rq3_cells_and_level4_groups_equal_the_paper():
+    names = scenario_names("rq3")
+    assert names == [name for factor in PAPER_FACTORS for name in expected_rq3_cells(factor)]
+    for factor, entry in PAPER["rq3_gap_level4"].items():
+        name = f"rq3/{factor}/{max(RQ3_LEVELS)}"
+        assert name in names
+        assert_groups_match_printed(group_ranges(name, factor), entry["groups"])
+
+
+def test_rq4_cells_are_the_18_pairs_of_the_paper_tables():
+    tables = PAPER["rq4_multiple_factors"]
+    pairs = [(main, secondary) for main, row in tables["cem_f1"].items() for secondary in row]
+    assert len(pairs) == 18
+    for table in ("cem_clust", "ppo_f1", "ppo_clust"):
+        assert [(m, s) for m, row in tables[table].items() for s in row] == pairs
+    assert list(RQ4_PAIRS) == pairs
+    assert scenario_names("rq4") == [f"rq4/{main}/{secondary}" for main, secondary in pairs]
+    assert ("mass", "gravity") not in RQ4_PAIRS and ("gravity", "mass") not in RQ4_PAIRS
+
+
+def test_rq5_cells_and_ranges_equal_the_paper():
+    clusterings = [name for name in PAPER["rq5_causal"] if name != "ranges"]
+    assert scenario_names("rq5") == [f"rq5/{clustering}" for clustering in clusterings]
+    printed = {RQ5_LETTERS[letter]: r for letter, r in PAPER["rq5_causal"]["ranges"].items()}
+    for clustering in clusterings:
+        model = get_scenario(f"rq5/{clustering}").causal_model
+        assert {variable.factor for variable in model.variables} <= set(printed)
+        for variable in model.variables:
+            assert_groups_match_printed(variable.ranges, printed[variable.factor])
 
 
 @pytest.mark.parametrize("factor", FACTOR_NAMES)
@@ -116,6 +121,19 @@ def test_level_0_of_rq2_and_rq3_is_rq1(factor):
     assert group_ranges(f"rq2/{factor}/R/0", factor) == rq1
     for ours, expected in zip(group_ranges(f"rq3/{factor}/0", factor), rq1, strict=True):
         assert ours == pytest.approx(expected, rel=1e-12)
+
+
+@pytest.mark.parametrize("rq", ["rq2", "rq3"])
+def test_the_f_cell_is_the_rq1_scenario_and_runs_once_per_factor(rq):
+    scenarios = scenarios_for(rq)
+    names = [scenario.name for scenario in scenarios]
+    assert len(names) == len(set(names))
+    assert [name for name in names if name.startswith("rq1/")] == scenario_names("rq1")
+    assert not [name for name in names if name.endswith("/0")]
+    for factor in FACTOR_NAMES:
+        f_cell = scenarios[names.index(f"rq1/{factor}")]
+        assert f_cell == get_scenario(f"rq1/{factor}")
+        assert names[names.index(f"rq1/{factor}") + 1].startswith(f"{rq}/{factor}/")
 
 
 @pytest.mark.parametrize("chain", ["L", "R"])
@@ -145,13 +163,6 @@ def test_gravity_group_0_is_weak_gravity_as_in_the_paper():
     assert group_ranges("rq2/gravity/R/6", "gravity")[1][0] == -11.5
 
 
-def test_rq4_pairs_are_the_cells_of_the_paper_table():
-    expected = [(main, secondary) for main, row in RQ4_TABLE.items() for secondary in row]
-    assert sorted(RQ4_PAIRS) == sorted(expected)
-    assert len(RQ4_PAIRS) == 18
-    assert ("mass", "gravity") not in RQ4_PAIRS and ("gravity", "mass") not in RQ4_PAIRS
-
-
 def test_rq4_scenario_has_main_groups_of_rq1_and_the_secondary_thirds():
     scenario = get_scenario("rq4/lateral_friction/size")
     assert group_ranges("rq4/lateral_friction/size", "lateral_friction") == group_ranges(
@@ -165,10 +176,12 @@ def test_rq4_scenario_has_main_groups_of_rq1_and_the_secondary_thirds():
         get_scenario("rq4/size/size")
 
 
-def test_scenarios_for_returns_the_table_cells_in_order():
+def test_scenarios_for_returns_every_cell_in_order():
     assert [s.name for s in scenarios_for("rq1")] == [f"rq1/{f}" for f in FACTOR_NAMES]
-    assert [s.name for s in scenarios_for("rq2", "size")] == ["rq2/size/L/6", "rq2/size/R/6"]
-    assert [s.name for s in scenarios_for("rq3", levels=[0, 4])][:2] == ["rq3/mass/0", "rq3/mass/4"]
+    assert [s.name for s in scenarios_for("rq2", "size")] == expected_rq2_cells("size")
+    assert len(scenarios_for("rq2")) == 5 * 13
+    assert [s.name for s in scenarios_for("rq3", "gravity")] == expected_rq3_cells("gravity")
+    assert len(scenarios_for("rq3")) == 5 * 5
     assert [s.name for s in scenarios_for("rq4", "gravity")] == [
         "rq4/gravity/size",
         "rq4/gravity/lateral_friction",
@@ -178,13 +191,58 @@ def test_scenarios_for_returns_the_table_cells_in_order():
     assert [s.name for s in scenarios_for("rq5")] == [f"rq5/C{i}" for i in range(1, 7)]
 
 
+@pytest.mark.parametrize("rq", ["rq1", "rq2", "rq3", "rq4", "rq5"])
+def test_scenario_names_lists_what_scenarios_for_runs(rq):
+    assert scenario_names(rq) == [scenario.name for scenario in scenarios_for(rq)]
+    if rq != "rq5":
+        assert scenario_names(rq, "size") == [s.name for s in scenarios_for(rq, "size")]
+
+
+def test_levels_and_chains_select_a_subset_in_the_papers_order():
+    def names(rq, **options):
+        return [s.name for s in scenarios_for(rq, "mass", **options)]
+
+    assert names("rq2", levels=[6]) == ["rq2/mass/L/6", "rq2/mass/R/6"]
+    assert names("rq2", levels=[6, 0, 6]) == ["rq1/mass", "rq2/mass/L/6", "rq2/mass/R/6"]
+    assert names("rq2", levels=[0]) == ["rq1/mass"]
+    assert names("rq2", chains=["R"]) == ["rq1/mass"] + [f"rq2/mass/R/{k}" for k in range(1, 7)]
+    assert names("rq2", levels=(2, 1), chains=("R", "L")) == [
+        "rq2/mass/L/1",
+        "rq2/mass/L/2",
+        "rq2/mass/R/1",
+        "rq2/mass/R/2",
+    ]
+    assert names("rq2", levels=[0, 3], chains=["L"]) == ["rq1/mass", "rq2/mass/L/3"]
+    assert names("rq3", levels=[4, 0]) == ["rq1/mass", "rq3/mass/4"]
+    assert names("rq3", levels=range(1, 3)) == ["rq3/mass/1", "rq3/mass/2"]
+    assert [s.name for s in scenarios_for("rq3", levels=[4])] == [
+        f"rq3/{factor}/4" for factor in FACTOR_NAMES
+    ]
+
+
 @pytest.mark.parametrize(
     "call, message",
     [
         (lambda: scenarios_for("rq6"), "rq = 'rq6' is invalid"),
+        (lambda: scenarios_for(None), "rq = None is invalid"),
         (lambda: scenarios_for("rq1", "color"), "unknown factor 'color'"),
         (lambda: scenarios_for("rq5", "gravity"), "no single main factor"),
         (lambda: scenarios_for("rq1", levels=[1]), "only rq2 and rq3 have levels"),
+        (lambda: scenarios_for("rq4", levels=[0]), "only rq2 and rq3 have levels"),
+        (lambda: scenarios_for("rq3", chains=["L"]), "chains = \\['L'\\] is invalid: only rq2"),
+        (lambda: scenarios_for("rq5", chains=["R"]), "only rq2 has chains"),
+        (lambda: scenarios_for("rq2", levels=[7]), "rq2: level 7 is invalid: .*levels 0..6"),
+        (lambda: scenarios_for("rq3", levels=[5]), "rq3: level 5 is invalid: .*levels 0..4"),
+        (lambda: scenarios_for("rq2", levels=[-1]), "level -1 is invalid"),
+        (lambda: scenarios_for("rq2", levels=[1.0]), "level 1.0 is invalid: levels are integers"),
+        (lambda: scenarios_for("rq3", levels=[True]), "level True is invalid"),
+        (lambda: scenarios_for("rq3", levels=["4"]), "level '4' is invalid"),
+        (lambda: scenarios_for("rq2", levels=6), "levels = 6 is invalid: give a list"),
+        (lambda: scenarios_for("rq2", levels=[]), "levels = \\[\\] is invalid"),
+        (lambda: scenarios_for("rq2", chains=["M"]), "chain 'M' is invalid"),
+        (lambda: scenarios_for("rq2", chains="L"), "chains = 'L' is invalid: give a list"),
+        (lambda: scenarios_for("rq2", chains=[]), "chains = \\[\\] is invalid"),
+        (lambda: scenario_names(levels=[1]), "levels = \\[1\\].* is invalid without rq"),
         (lambda: get_scenario("rq9/mass"), "unknown scenario name 'rq9/mass'"),
         (lambda: get_scenario("rq1/colour"), "unknown factor 'colour'"),
         (lambda: get_scenario("rq5/C7"), "clustering = 'C7' is invalid"),
@@ -200,5 +258,8 @@ def test_bad_lookups_name_the_value(call, message):
 def test_every_listed_name_builds_and_keeps_its_name():
     names = scenario_names()
     assert len(names) == 5 + 5 * 2 * 7 + 5 * 5 + 18 + 6
+    assert len(set(names)) == len(names)
     for name in names:
         assert get_scenario(name).name == name
+    for rq in ("rq1", "rq2", "rq3", "rq4", "rq5"):
+        assert set(scenario_names(rq)) <= set(names)
