@@ -2,7 +2,9 @@
 
 - :class:`CEM` (with :class:`CEMConfig`, :class:`CEMResult`, :class:`IterationRecord`):
   the cross-entropy method over (6, 9) plans, numpy only.
-- ``PPOPlanner``, ``PPOConfig``: loaded lazily from :mod:`cc_drake.planners.ppo` on first
+- ``PPOConfig``, ``PPO_PRESETS``, ``ppo_preset``: PPO's settings and named presets, from
+  :mod:`cc_drake.planners.ppo_config` (plain data: no torch); ``PPOPlanner`` from
+  :mod:`cc_drake.planners.ppo` (torch and stable-baselines3). All loaded lazily on first
   use, so importing this package never imports torch.
 """
 
@@ -11,7 +13,12 @@ from cc_drake.planners.cem import CEM, CEMConfig, CEMResult, IterationRecord
 # PPO names stay out of __all__: a star import must not pull torch in.
 __all__ = ["CEM", "CEMConfig", "CEMResult", "IterationRecord"]
 
-_LAZY = {"PPOPlanner": "cc_drake.planners.ppo", "PPOConfig": "cc_drake.planners.ppo"}
+_LAZY = {
+    "PPOConfig": "cc_drake.planners.ppo_config",
+    "PPO_PRESETS": "cc_drake.planners.ppo_config",
+    "ppo_preset": "cc_drake.planners.ppo_config",
+    "PPOPlanner": "cc_drake.planners.ppo",
+}
 
 
 def __getattr__(name: str):

@@ -2,15 +2,14 @@
 
 stable-baselines3's PPO on a :class:`cc_drake.rl.CausalCuriosityEnv`: one iteration is
 one batch episode (6 knots, the same action for every object, the shared reward R at
-the end) and one update. The planner sees only the environment, never a diagram.
+the end); one PPO update follows every ``episodes_per_update`` episodes. The planner
+sees only the environment, never a diagram. Settings: :class:`PPOConfig` and its
+presets (:mod:`cc_drake.planners.ppo_config`); docs/ppo.md gives the reasons.
 
-SB3 settings: the paper's γ 0.9995, ent_coef 0, learning rate 5e-5, vf_coef 0.5,
-max_grad_norm 10, 4 epochs, MLP [256, 128] for policy and value; ``n_steps = 6`` with
-one env (one batch episode per update) and ``batch_size = 6`` (one minibatch per epoch);
-``normalize_advantage = False``, because with one episode per batch the 6 advantages
-share one sign and normalising them within the batch removes that common part, the only
-signal; ``gae_lambda`` 0.95 and ``clip_range`` 0.2 are SB3's defaults (the paper is
-silent). docs/ppo.md gives the reasons in full.
+The reported plan is an open-loop (6, 9) plan chosen on the training batch (fit + eval
+objects) only: the deterministic policy's plan (``report="policy"``) or the best of it
+and every training episode's plan (``report="best"``), exactly as CEM reports the best
+plan it evaluated.
 
 Determinism: SB3's ``seed=`` and ``torch.set_num_threads(1)``; the same config and
 environment give bitwise the same curve, weights and plans (tested). Resuming: a
@@ -39,102 +38,32 @@ import numpy as np
 from stable_baselines3 import PPO
 from stable_baselines3.common.callbacks import BaseCallback
 
+from cc_drake.planners.ppo_config import HORIZON, PPO_PRESETS, PPOConfig, ppo_preset
+from cc_drake.rl.env import OBSERVATIONS
+
 __all__ = [
-    "PPOConfig", "PPOIterationRecord", "PPOPlanner", "PPOResult", "experiment_planner",
-    "resume_fields", "rollout_policy",
+    "PPO_PRESETS", "PPOConfig", "PPOIterationRecord", "PPOPlanner", "PPOResult",
+    "PPOUpdateRecord", "ppo_preset", "resume_fields", "rollout_policy",
 ]
 
-HORIZON = 6
-"""Knots per episode (SPEC §5); not imported from cc_drake.systems, to keep pydrake out."""
 CHECKPOINT_NAME = "ppo_checkpoint.pkl"
 POLICY_NAME = "policy.zip"
-_CHECKPOINT_VERSION = 1
-
-
-def _is_int(value: Any) -> bool:
-    return isinstance(value, int | np.integer) and not isinstance(value, bool)
-
-
-def _check(condition: bool, field: str, value: Any, requirement: str) -> None:
-    if not condition:
-        raise ValueError(f"PPOConfig.{field} must be {requirement}, got {value!r}")
-
-
-@dataclass(frozen=True)
-class PPOConfig:
-    """Settings of one PPO search; the defaults are the paper's (SPEC §7).
-
-    n_iterations: batch episodes, one update each (paper 500 = CEM's 100 x 5 plans).
-    gamma, gae_lambda, learning_rate, ent_coef, vf_coef, max_grad_norm, n_epochs,
-    clip_range: as in SB3's ``PPO``. net_arch: hidden sizes of both the policy and the
-    value network. checkpoint_every: iterations between checkpoints (when a state
-    directory is given). seed: SB3's ``seed``.
-    """
-
-    n_iterations: int = 500
-    gamma: float = 0.9995
-    gae_lambda: float = 0.95
-    learning_rate: float = 5e-5
-    ent_coef: float = 0.0
-    vf_coef: float = 0.5
-    max_grad_norm: float = 10.0
-    n_epochs: int = 4
-    clip_range: float = 0.2
-    net_arch: tuple[int, ...] = (256, 128)
-    checkpoint_every: int = 10
-    seed: int = 0
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "net_arch", tuple(self.net_arch))
-        for field in ("n_iterations", "n_epochs", "checkpoint_every", "seed"):
-            _check(_is_int(getattr(self, field)), field, getattr(self, field), "an int")
-        for field in ("n_iterations", "n_epochs", "checkpoint_every"):
-            _check(getattr(self, field) >= 1, field, getattr(self, field), ">= 1")
-        _check(self.seed >= 0, "seed", self.seed, ">= 0")
-        _check(all(_is_int(n) and n >= 1 for n in self.net_arch) and self.net_arch,
-               "net_arch", self.net_arch, "a non-empty sequence of ints >= 1")
-        for field in ("gamma", "gae_lambda", "learning_rate", "ent_coef", "vf_coef",
-                      "max_grad_norm", "clip_range"):
-            value = getattr(self, field)
-            ok = isinstance(value, float | int) and not isinstance(value, bool)
-            _check(ok and math.isfinite(value) and value >= 0, field, value, "finite and >= 0")
-        _check(0 < self.gamma <= 1, "gamma", self.gamma, "in (0, 1]")
-        _check(0 <= self.gae_lambda <= 1, "gae_lambda", self.gae_lambda, "in [0, 1]")
-        _check(self.learning_rate > 0, "learning_rate", self.learning_rate, "> 0")
-
-    @classmethod
-    def matching_cem(cls, cem_config, **changes) -> PPOConfig:
-        """The PPO config with CEM's simulation budget: n_iterations = CEM iterations x plans.
-
-        >>> from cc_drake.planners import CEMConfig
-        >>> PPOConfig.matching_cem(CEMConfig(n_plans=5, n_iterations=100)).n_iterations
-        500
-        """
-        n_iterations = int(cem_config.n_iterations) * int(cem_config.n_plans)
-        return cls(**{"n_iterations": n_iterations, "seed": int(cem_config.seed), **changes})
-
-    def sb3_kwargs(self) -> dict[str, Any]:
-        """Keyword arguments of ``stable_baselines3.PPO`` (besides policy and env)."""
-        arch = list(self.net_arch)
-        return dict(
-            n_steps=HORIZON, batch_size=HORIZON, n_epochs=self.n_epochs, gamma=self.gamma,
-            gae_lambda=self.gae_lambda, learning_rate=self.learning_rate,
-            ent_coef=self.ent_coef, vf_coef=self.vf_coef, max_grad_norm=self.max_grad_norm,
-            clip_range=self.clip_range, normalize_advantage=False, seed=self.seed,
-            device="cpu", verbose=0, policy_kwargs=dict(net_arch=dict(pi=arch, vf=arch)),
-        )
+_CHECKPOINT_VERSION = 2
 
 
 @dataclass(frozen=True)
 class PPOIterationRecord:
-    """One training iteration (a row of the learning curve).
+    """One batch episode (a row of the learning curve).
 
-    iteration: 0-based. reward: the batch episode's R. f1, silhouette: its F1 and silhouette (NaN if
-    the reward function gave none). n_failed: failed episodes in the batch. degenerate:
-    the scorer's reason for a worst result, or None. best_so_far: best reward up to here.
+    iteration: 0-based episode index. update: the PPO update it was collected for
+    (0-based; the policy had been updated ``update`` times). reward: the episode's R.
+    f1, silhouette: its F1 and silhouette (NaN if the reward function gave none).
+    n_failed: failed episodes in the batch. degenerate: the scorer's reason for a worst
+    result, or None. best_so_far: best reward up to here.
     """
 
     iteration: int
+    update: int
     reward: float
     f1: float
     silhouette: float
@@ -147,17 +76,57 @@ class PPOIterationRecord:
 
 
 @dataclass(frozen=True)
+class PPOUpdateRecord:
+    """One PPO update: what it learnt from and how the policy moved (diagnostics).
+
+    update: 0-based. reward_mean, reward_max: over its episodes. advantage_*: the GAE
+    advantages of its 6 x episodes_per_update steps before any normalisation (mean,
+    std, min, max); value_mean: the value network's predictions on them. After the
+    update: approx_kl, clip_fraction, explained_variance (SB3's), policy_std (mean
+    action std), mean_abs and mean_max: mean and largest |policy mean action| at the
+    observations of the update's last episode (for ``observation="knot"``, the
+    deterministic plan itself).
+    """
+
+    update: int
+    reward_mean: float
+    reward_max: float
+    advantage_mean: float
+    advantage_std: float
+    advantage_min: float
+    advantage_max: float
+    value_mean: float
+    approx_kl: float
+    clip_fraction: float
+    explained_variance: float
+    policy_std: float
+    mean_abs: float
+    mean_max: float
+
+    def to_dict(self) -> dict[str, Any]:
+        return dataclasses.asdict(self)
+
+
+@dataclass(frozen=True)
 class PPOResult:
     """The outcome of training.
 
-    policy_plan: (6, 9) the deterministic policy's actions on the training batch, with
-    policy_reward and policy_info (c, s, n_failed, degenerate). best_plan, best_reward,
-    best_info, best_iteration: the best (stochastic) training episode. history: one record
-    per iteration. timing: seconds spent collecting episodes (simulation + scoring +
-    policy forward passes) and in the network updates by this planner object (this
-    session only: a resumed run counts from its restart).
+    plan, plan_reward, plan_info, plan_source: the reported open-loop (6, 9) plan, its
+    reward and info (f1, silhouette, n_failed, degenerate) on the training batch, and
+    where it comes from: "policy" (the deterministic policy) or "episode" (the training
+    episode ``plan_iteration``; -1 for the policy). policy_plan, policy_reward,
+    policy_info: the deterministic policy's actions on the training batch. best_plan,
+    best_reward, best_info, best_iteration: the best (stochastic) training episode.
+    history: one record per episode; updates: one per PPO update. timing: seconds spent
+    collecting episodes (simulation + scoring + policy forward passes) and in the
+    network updates by this planner object (this session only).
     """
 
+    plan: np.ndarray
+    plan_reward: float
+    plan_info: dict[str, Any]
+    plan_source: str
+    plan_iteration: int
     policy_plan: np.ndarray
     policy_reward: float
     policy_info: dict[str, Any]
@@ -166,14 +135,16 @@ class PPOResult:
     best_info: dict[str, Any]
     best_iteration: int
     history: list[PPOIterationRecord]
+    updates: list[PPOUpdateRecord]
     timing: dict[str, float]
 
 
 def rollout_policy(model, env) -> tuple[np.ndarray, float, dict[str, Any]]:
     """One episode of ``model``'s deterministic policy on ``env``: (plan (6, 9), reward, info).
 
-    The plan is the 6 actions taken (a closed-loop policy acts on what the batch does, so
-    the plan depends on the batch); replaying it open loop gives the same trajectories.
+    The plan is the 6 actions taken (with the "batch" observation the policy is closed
+    loop and the plan depends on the batch); replaying it open loop gives the same
+    trajectories.
     """
     observation, _ = env.reset()
     for _ in range(HORIZON):
@@ -200,7 +171,7 @@ def resume_fields(config) -> dict[str, Any] | None:
         return None
     fields = config if isinstance(config, dict) else dataclasses.asdict(config)
     return {k: list(v) if isinstance(v, tuple) else v for k, v in fields.items()
-            if k not in ("n_iterations", "checkpoint_every")}  # JSON data: lists
+            if k not in ("n_iterations", "checkpoint_every")}
 
 
 def _capture_rng() -> dict[str, Any]:
@@ -221,13 +192,36 @@ def _restore_rng(state: Mapping[str, Any]) -> None:
     random.setstate(state["python"])
 
 
-class _IterationRecorder(BaseCallback):
-    """Records each finished batch episode and times collection against updates."""
+def _buffer_statistics(model) -> dict[str, float]:
+    """Advantage and value statistics of the rollout just collected (before the update)."""
+    buffer = model.rollout_buffer
+    advantages = buffer.advantages.ravel()
+    return {"advantage_mean": float(advantages.mean()), "advantage_std": float(advantages.std()),
+            "advantage_min": float(advantages.min()), "advantage_max": float(advantages.max()),
+            "value_mean": float(buffer.values.mean())}
+
+
+def _policy_statistics(model, observations: np.ndarray) -> dict[str, float]:
+    """Mean action std, and mean and max |policy mean| at ``observations`` (n, obs_dim)."""
+    import torch
+
+    policy = model.policy
+    with torch.no_grad():
+        tensor = torch.as_tensor(observations, dtype=torch.float32)
+        mean = policy.get_distribution(tensor).distribution.mean.clamp(-1.0, 1.0).numpy()
+        std = float(torch.exp(policy.log_std).mean())
+    return {"policy_std": std, "mean_abs": float(np.abs(mean).mean()),
+            "mean_max": float(np.abs(mean).max())}
+
+
+class _Recorder(BaseCallback):
+    """Records each finished episode and each update; times collection against updates."""
 
     def __init__(self, planner: PPOPlanner):
         super().__init__(verbose=0)
         self._planner = planner
         self._mark: float | None = None
+        self._pending: dict[str, Any] | None = None
 
     def _Lap(self, key: str) -> None:
         now = time.perf_counter()
@@ -235,11 +229,24 @@ class _IterationRecorder(BaseCallback):
             self._planner.timing[key] += now - self._mark
         self._mark = now
 
+    def _FinishUpdate(self) -> None:
+        """After an update: SB3's training statistics and where the policy now is."""
+        if self._pending is None:
+            return
+        pending, self._pending = self._pending, None
+        logged = self.model.logger.name_to_value
+        values = {name: float(logged.get(f"train/{name}", math.nan))
+                  for name in ("approx_kl", "clip_fraction", "explained_variance")}
+        observations = pending.pop("observations")
+        self._planner.updates.append(PPOUpdateRecord(
+            **pending, **values, **_policy_statistics(self.model, observations)))
+
     def _on_training_start(self) -> None:
         self._mark = None
 
     def _on_rollout_start(self) -> None:
         self._Lap("update_seconds")
+        self._FinishUpdate()
 
     def _on_step(self) -> bool:
         if self.locals["dones"][0]:
@@ -248,42 +255,55 @@ class _IterationRecorder(BaseCallback):
 
     def _on_rollout_end(self) -> None:
         self._Lap("collect_seconds")
+        planner = self._planner
+        rewards = [r.reward for r in planner.history[-planner.config.episodes_per_update:]]
+        observations = self.model.rollout_buffer.observations[-HORIZON:, 0]
+        self._pending = {"update": len(planner.updates), "reward_mean": float(np.mean(rewards)),
+                         "reward_max": float(np.max(rewards)), "observations": observations,
+                         **_buffer_statistics(self.model)}
 
     def _on_training_end(self) -> None:
         self._Lap("update_seconds")
+        self._FinishUpdate()
 
 
 class PPOPlanner:
     """PPO over a :class:`cc_drake.rl.CausalCuriosityEnv` (or any env with its spaces).
 
-    >>> planner = PPOPlanner(PPOConfig(n_iterations=500))
+    >>> planner = PPOPlanner(ppo_preset("paper"))
     >>> planner.config.sb3_kwargs()["n_steps"], planner.config.sb3_kwargs()["batch_size"]
     (6, 6)
 
-    :meth:`train` does everything (optionally checkpointing to a folder). The steps it is
-    made of, for drivers with their own checkpoints: :meth:`setup` (a new model, or one
-    restored from a :meth:`snapshot`), :meth:`learn` (iterations), :meth:`snapshot`,
-    :meth:`result`. SB3 draws from the global Python, numpy and torch generators: the
-    planner keeps its own states of them and swaps them in only inside these methods, so
-    the caller's generators and torch thread count are left as they were.
+    The env's observation must be the config's (``CausalCuriosityEnv(...,
+    observation=config.observation)``). :meth:`train` does everything (optionally
+    checkpointing to a folder). The steps it is made of, for drivers with their own
+    checkpoints: :meth:`setup` (a new model, or one restored from a :meth:`snapshot`),
+    :meth:`learn` (updates), :meth:`snapshot`, :meth:`result`. SB3 draws from the global
+    Python, numpy and torch generators: the planner keeps its own states of them and
+    swaps them in only inside these methods, so the caller's generators and torch thread
+    count are left as they were.
     """
 
     def __init__(self, config: PPOConfig | None = None):
-        self.config = config if config is not None else PPOConfig()
+        self.config = PPOConfig() if config is None else config
+        self.config.validate()
         self.model = None
         self.history: list[PPOIterationRecord] = []
+        self.updates: list[PPOUpdateRecord] = []
         self.timing = {"collect_seconds": 0.0, "update_seconds": 0.0}
-        self._best_plan: np.ndarray | None = None
-        self._best_reward = math.nan
-        self._best_info: dict[str, Any] = {}
-        self._best_iteration = -1
+        self._best: tuple[np.ndarray | None, float, dict[str, Any], int] = (None, math.nan, {}, -1)
         self._rng: dict[str, Any] | None = None
-        self._recorder = _IterationRecorder(self)
+        self._recorder = _Recorder(self)
 
     @property
     def iteration(self) -> int:
-        """Iterations done (records in the history)."""
+        """Episodes done (records in the history)."""
         return len(self.history)
+
+    @property
+    def update(self) -> int:
+        """PPO updates done."""
+        return len(self.updates)
 
     @contextlib.contextmanager
     def _GlobalState(self):
@@ -303,29 +323,35 @@ class PPOPlanner:
     def setup(self, env, snapshot: bytes | None = None) -> None:
         """A new seeded model on ``env``, or the one of ``snapshot`` (see :meth:`snapshot`).
 
-        ValueError if the snapshot was written with other settings (all but
-        ``n_iterations`` and ``checkpoint_every`` must match) or is beyond n_iterations.
+        ValueError if the env's observation is not the config's, if the snapshot was
+        written with other settings (all but ``n_iterations`` and ``checkpoint_every``
+        must match) or is beyond n_iterations.
         """
+        expected = (OBSERVATIONS[self.config.observation],)
+        if env.observation_space.shape != expected:
+            raise ValueError(f"PPOPlanner: the env's observations have shape "
+                             f"{env.observation_space.shape}, not {expected} "
+                             f"(observation={self.config.observation!r})")
         with self._GlobalState():
             if snapshot is None:
                 self.model = PPO("MlpPolicy", env, **self.config.sb3_kwargs())
             else:
                 self._Restore(env, pickle.loads(snapshot))
 
-    def learn(self, n_iterations: int) -> list[PPOIterationRecord]:
-        """Runs ``n_iterations`` more iterations (capped at config.n_iterations); their records."""
+    def learn(self, n_updates: int) -> list[PPOIterationRecord]:
+        """Runs ``n_updates`` more updates (capped at config.n_updates); their episodes."""
         if self.model is None:
             raise RuntimeError("PPOPlanner.learn: call setup first")
-        start = self.iteration
-        count = min(int(n_iterations), self.config.n_iterations - start)
+        start, per_update = self.iteration, self.config.episodes_per_update
+        count = min(int(n_updates), self.config.n_updates - self.update)
         if count <= 0:
             return []
         with self._GlobalState():
-            self.model.learn(HORIZON * count, callback=self._recorder, log_interval=None,
-                             reset_num_timesteps=False)
-        if self.iteration != start + count:
-            raise RuntimeError(f"PPO: {self.iteration - start} episodes in {count} "
-                               "iterations; the env must end every episode at step 6")
+            self.model.learn(HORIZON * per_update * count, callback=self._recorder,
+                             log_interval=None, reset_num_timesteps=False)
+        if self.iteration != start + count * per_update:
+            raise RuntimeError(f"PPO: {self.iteration - start} episodes in {count} updates "
+                               f"of {per_update}; the env must end every episode at step 6")
         return self.history[start:]
 
     def snapshot(self) -> bytes:
@@ -333,12 +359,13 @@ class PPOPlanner:
         generator states, the history and the best plan (see the module doc)."""
         buffer = io.BytesIO()
         self.model.save(buffer)
+        plan, reward, info, iteration = self._best
         payload = {
             "version": _CHECKPOINT_VERSION, "config": dataclasses.asdict(self.config),
             "iteration": self.iteration, "model": buffer.getvalue(), "rng": self._rng,
             "history": [record.to_dict() for record in self.history],
-            "best": (None if self._best_plan is None else self._best_plan.tolist(),
-                     self._best_reward, dict(self._best_info), self._best_iteration),
+            "updates": [record.to_dict() for record in self.updates],
+            "best": (None if plan is None else plan.tolist(), reward, dict(info), iteration),
         }
         return pickle.dumps(payload, protocol=pickle.HIGHEST_PROTOCOL)
 
@@ -350,24 +377,24 @@ class PPOPlanner:
             raise ValueError(f"PPO snapshot at iteration {payload['iteration']}, beyond "
                              f"n_iterations = {self.config.n_iterations}")
         # load() re-seeds the generators (SB3's _setup_model) and resets the env: both
-        # then are exactly as after the snapshot's iteration, when the env had just reset.
+        # then are exactly as after the snapshot's update, when the env had just reset.
         self.model = PPO.load(io.BytesIO(payload["model"]), env=env, device="cpu")
         _restore_rng(payload["rng"])
         self.history = [PPOIterationRecord(**record) for record in payload["history"]]
-        plan, self._best_reward, self._best_info, self._best_iteration = payload["best"]
-        self._best_plan = None if plan is None else np.array(plan, dtype=float)
+        self.updates = [PPOUpdateRecord(**record) for record in payload["updates"]]
+        plan, reward, info, iteration = payload["best"]
+        self._best = (None if plan is None else np.array(plan, dtype=float), reward, info,
+                      iteration)
 
     def _Record(self, info: Mapping[str, Any]) -> None:
         values = _info_values(info)
         reward = float(info.get("reward", math.nan))
-        if math.isfinite(reward) and not reward <= self._best_reward:  # NaN best: none yet
-            self._best_plan = np.array(info["plan"], dtype=float)
-            self._best_reward, self._best_info = reward, values
-            self._best_iteration = self.iteration
+        if math.isfinite(reward) and not reward <= self._best[1]:  # NaN best: none yet
+            self._best = (np.array(info["plan"], dtype=float), reward, values, self.iteration)
         self.history.append(PPOIterationRecord(
-            iteration=self.iteration, reward=reward, f1=values["f1"], silhouette=values["silhouette"],
-            n_failed=values["n_failed"], degenerate=values["degenerate"],
-            best_so_far=self._best_reward,
+            iteration=self.iteration, update=self.update, reward=reward, f1=values["f1"],
+            silhouette=values["silhouette"], n_failed=values["n_failed"],
+            degenerate=values["degenerate"], best_so_far=self._best[1],
         ))
 
     def plan_on(self, env) -> tuple[np.ndarray, float, dict[str, Any]]:
@@ -384,14 +411,22 @@ class PPOPlanner:
         return out
 
     def result(self, env) -> PPOResult:
-        """The result so far; runs the deterministic policy once on ``env``'s batch."""
-        plan, reward, info = self.plan_on(env)
+        """The result so far; runs the deterministic policy once on ``env``'s batch
+        (the training env: the reported plan is chosen on the training batch)."""
+        policy_plan, policy_reward, policy_info = self.plan_on(env)
+        best_plan, best_reward, best_info, best_iteration = self._best
+        use_best = (self.config.report == "best" and best_plan is not None
+                    and not best_reward <= policy_reward)  # a NaN policy reward loses
         return PPOResult(
-            policy_plan=plan, policy_reward=reward, policy_info=info,
-            best_plan=None if self._best_plan is None else self._best_plan.copy(),
-            best_reward=self._best_reward, best_info=dict(self._best_info),
-            best_iteration=self._best_iteration, history=list(self.history),
-            timing=dict(self.timing),
+            plan=(best_plan if use_best else policy_plan).copy(),
+            plan_reward=best_reward if use_best else policy_reward,
+            plan_info=dict(best_info if use_best else policy_info),
+            plan_source="episode" if use_best else "policy",
+            plan_iteration=best_iteration if use_best else -1,
+            policy_plan=policy_plan, policy_reward=policy_reward, policy_info=policy_info,
+            best_plan=None if best_plan is None else best_plan.copy(),
+            best_reward=best_reward, best_info=dict(best_info), best_iteration=best_iteration,
+            history=list(self.history), updates=list(self.updates), timing=dict(self.timing),
         )
 
     def save_policy(self, path: str | os.PathLike) -> Path:
@@ -409,9 +444,9 @@ class PPOPlanner:
         Args:
             env: the training environment (its batch = fit + evaluation objects).
             state_dir: where ``ppo_checkpoint.pkl`` lives (a :meth:`snapshot`, replaced
-                atomically every ``checkpoint_every`` iterations and at the end); None:
+                atomically every ``checkpoint_every`` updates and at the end); None:
                 no checkpoints.
-            callback: called with each iteration's record, in order, once the
+            callback: called with each episode's record, in order, once the
                 checkpoint holding it is written.
         Returns:
             The result; the deterministic policy's plan costs one more batch episode.
@@ -420,8 +455,8 @@ class PPOPlanner:
         snapshot = path.read_bytes() if path is not None and path.exists() else None
         self.setup(env, snapshot)
         every = self.config.checkpoint_every
-        while self.iteration < self.config.n_iterations:
-            records = self.learn(every - self.iteration % every)
+        while self.update < self.config.n_updates:
+            records = self.learn(every - self.update % every)
             if path is not None:
                 _write_atomic(path, self.snapshot())
             for record in records if callback is not None else ():
@@ -437,12 +472,3 @@ def _write_atomic(path: Path, data: bytes) -> None:
         file.flush()
         os.fsync(file.fileno())
     os.replace(temporary, path)
-
-
-
-def experiment_planner(config):
-    """The PPO planner of an experiment config (``cc-drake experiment --planner ppo``):
-    a :class:`cc_drake.rl.experiment_planner.ExperimentPPO`."""
-    from cc_drake.rl.experiment_planner import ExperimentPPO
-
-    return ExperimentPPO(n_iterations=config.ppo.n_iterations)

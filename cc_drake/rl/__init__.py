@@ -3,29 +3,34 @@
 - :class:`CausalCuriosityEnv`: one step = one knot, the same 9-D action for every object
   of the batch, the shared reward R at the 6th knot (SPEC §7). Imports gymnasium, not torch.
 - :class:`ScorerReward`: the default reward, the scorer's R on (fit, evaluation) parts.
-- :func:`cube_features`, :func:`batch_observation`: the observation, for reuse.
+- :func:`cube_features`, :func:`batch_observation`, :func:`knot_observation`: the
+  observations ("batch" and "knot"), for reuse.
 
 The PPO planner built on it is :class:`cc_drake.planners.ppo.PPOPlanner`;
-:mod:`cc_drake.rl.experiment_planner` plugs it into the experiment runner (it imports
+:mod:`cc_drake.experiment.ppo_planner` plugs it into the experiment runner (it imports
 torch, so it is not imported here). See docs/ppo.md.
 """
 
 from cc_drake.rl.env import (
     FEATURES,
     OBSERVATION_DIM,
+    OBSERVATIONS,
     STATISTICS,
     CausalCuriosityEnv,
     ScorerReward,
     batch_observation,
     cube_features,
+    knot_observation,
 )
 
 __all__ = [
     "FEATURES",
     "OBSERVATION_DIM",
+    "OBSERVATIONS",
     "STATISTICS",
     "CausalCuriosityEnv",
     "ScorerReward",
     "batch_observation",
     "cube_features",
+    "knot_observation",
 ]

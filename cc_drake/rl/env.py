@@ -19,7 +19,14 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 
-from cc_drake.systems.plan_source import ACTION_DIM, HORIZON
+from cc_drake.episode import (
+    ACTION_DIM,
+    CUBE_ANGULAR_VELOCITY,
+    CUBE_POSITION,
+    CUBE_QUATERNION,
+    CUBE_VELOCITY,
+    HORIZON,
+)
 
 FEATURES = ("dx", "dy", "dz", "yaw", "tilt", "speed", "spin")
 """Per-object features, in observation order (see :class:`CausalCuriosityEnv`)."""
@@ -27,6 +34,9 @@ STATISTICS = ("mean", "std", "min", "max")
 """Statistics across the batch, in observation order."""
 OBSERVATION_DIM = (HORIZON + 1) + 1 + len(STATISTICS) * len(FEATURES)
 """36: knot one-hot (7), failed fraction (1), 4 statistics x 7 features."""
+OBSERVATIONS = {"batch": OBSERVATION_DIM, "knot": HORIZON + 1}
+"""Observation modes and their sizes: the batch's statistics (36), or the knot one-hot
+only (7), which makes any policy an open-loop plan distribution."""
 OBSERVATION_BOUND = 10.0
 """Every observation entry is clipped to [−10, 10]."""
 POSITION_SCALE = 10.0
@@ -106,10 +116,10 @@ def cube_features(cube_states: np.ndarray, start_positions: np.ndarray) -> np.nd
         (n, 7): displacement from the start (dm), yaw and tilt (rad), linear
         speed (m/s), angular speed (10 rad/s).
     """
-    yaw, tilt = _quaternion_angles(cube_states[:, 0:4])
-    displacement = (cube_states[:, 4:7] - start_positions) * POSITION_SCALE
-    speed = np.linalg.norm(cube_states[:, 10:13], axis=1)
-    spin = np.linalg.norm(cube_states[:, 7:10], axis=1) * SPIN_SCALE
+    yaw, tilt = _quaternion_angles(cube_states[:, CUBE_QUATERNION])
+    displacement = (cube_states[:, CUBE_POSITION] - start_positions) * POSITION_SCALE
+    speed = np.linalg.norm(cube_states[:, CUBE_VELOCITY], axis=1)
+    spin = np.linalg.norm(cube_states[:, CUBE_ANGULAR_VELOCITY], axis=1) * SPIN_SCALE
     return np.column_stack([displacement, yaw, tilt, speed, spin])
 
 
@@ -119,8 +129,7 @@ def batch_observation(knot: int, features: np.ndarray, failed: np.ndarray) -> np
     Statistics are over the objects that have not failed; all zero when every
     object has failed.
     """
-    one_hot = np.zeros(HORIZON + 1)
-    one_hot[knot] = 1.0
+    one_hot = knot_observation(knot)
     good = features[~failed]
     if len(good):
         stats = [good.mean(axis=0), good.std(axis=0), good.min(axis=0), good.max(axis=0)]
@@ -129,6 +138,17 @@ def batch_observation(knot: int, features: np.ndarray, failed: np.ndarray) -> np
     fraction_failed = np.array([failed.mean()])
     observation = np.concatenate([one_hot, fraction_failed, *stats])
     return np.clip(observation, -OBSERVATION_BOUND, OBSERVATION_BOUND).astype(np.float32)
+
+
+def knot_observation(knot: int) -> np.ndarray:
+    """The "knot" observation (7,) float32: the one-hot of the knots done, 0 … 6.
+
+    >>> knot_observation(2).tolist()
+    [0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0]
+    """
+    one_hot = np.zeros(HORIZON + 1, dtype=np.float32)
+    one_hot[knot] = 1.0
+    return one_hot
 
 
 class CausalCuriosityEnv(gym.Env):
@@ -143,13 +163,18 @@ class CausalCuriosityEnv(gym.Env):
         reward_fn: instead of the three above, any ``result -> (reward, info)``
             (e.g. for a batch too small to score: 1 or 2 objects).
         owns_engine: close the engine in :meth:`close`.
+        observation: "batch" (default: the table below) or "knot" (the first 7
+            entries only, the knot one-hot: the policy can not see the cubes, so it is
+            an open-loop plan distribution; its deterministic plan is the same on any
+            batch).
 
     **Action** ``Box(-1, 1, (9,), float32)``: the knot's normalised joint targets,
     actuator order (finger_0 [upper, middle, lower], finger_120, finger_240),
     q* = low + (a + 1)/2·(high − low) (SPEC §5); applied to every object for 33
     frames. Actions are clipped to [−1, 1].
 
-    **Observation** ``Box(-10, 10, (36,), float32)``, clipped, for any batch size:
+    **Observation** ``Box(-10, 10, (36,), float32)`` ("batch"; "knot": ``(7,)``, indices
+    0–6), clipped, for any batch size:
 
     ======  ============  =========================================================
     index   name          meaning (unit)
@@ -182,7 +207,7 @@ class CausalCuriosityEnv(gym.Env):
     :class:`cc_drake.rollout.RolloutResult` (R = C + k·S by default; the
     scorer's worst value −k for a failed episode or a degenerate clustering).
     **Episode**: terminates after 6 steps. ``info`` at the end carries ``reward``,
-    ``c``, ``s``, ``degenerate``, ``n_failed`` (failed episodes in the batch) and
+    ``f1``, ``silhouette``, ``degenerate``, ``n_failed`` (failed episodes in the batch) and
     ``plan`` (6, 9), the actions taken. :attr:`last_result` keeps the result;
     :attr:`sim_seconds` and :attr:`reward_seconds` add up the wall time spent in the
     engine and in the reward function.
@@ -194,7 +219,11 @@ class CausalCuriosityEnv(gym.Env):
     metadata = {"render_modes": []}
 
     def __init__(self, engine, fit_labels=None, eval_labels=None, scorer=None, *,
-                 reward_fn: RewardFn | None = None, owns_engine: bool = False):
+                 reward_fn: RewardFn | None = None, owns_engine: bool = False,
+                 observation: str = "batch"):
+        if observation not in OBSERVATIONS:
+            raise ValueError(f"observation {observation!r} is unknown; choose one of "
+                             f"{', '.join(OBSERVATIONS)}")
         if reward_fn is None:
             if scorer is None:
                 from cc_drake.scoring import Scorer
@@ -214,8 +243,9 @@ class CausalCuriosityEnv(gym.Env):
         self.batch_size = len(engine)
         self.start_positions = np.array([[0.0, 0.0, f.size / 2.0] for f in engine.factor_sets])
         self.action_space = gym.spaces.Box(-1.0, 1.0, (ACTION_DIM,), np.float32)
+        self.observation = observation
         self.observation_space = gym.spaces.Box(
-            -OBSERVATION_BOUND, OBSERVATION_BOUND, (OBSERVATION_DIM,), np.float32
+            -OBSERVATION_BOUND, OBSERVATION_BOUND, (OBSERVATIONS[observation],), np.float32
         )
         self.knot = None
         self.plan = np.full((HORIZON, ACTION_DIM), np.nan)
@@ -225,21 +255,25 @@ class CausalCuriosityEnv(gym.Env):
 
     @classmethod
     def from_objects(cls, fit, eval, scorer=None, *, backend: str = "threads",
-                     workers: int | None = None, config=None) -> CausalCuriosityEnv:
+                     workers: int | None = None, config=None,
+                     observation: str = "batch") -> CausalCuriosityEnv:
         """An env owning a new engine over ``fit`` + ``eval``.
 
         Args:
             fit, eval: :class:`cc_drake.scenarios.LabelledObjects` (``.factors``, ``.labels``).
-            scorer: as for the constructor. backend, workers, config: as for
+            scorer, observation: as for the constructor. backend, workers, config: as for
                 :class:`cc_drake.rollout.RolloutEngine`.
         """
         from cc_drake.rollout import RolloutEngine
 
         factor_sets: Sequence = (*fit.factors, *eval.factors)
         engine = RolloutEngine(factor_sets, backend=backend, workers=workers, config=config)
-        return cls(engine, fit.labels, eval.labels, scorer, owns_engine=True)
+        return cls(engine, fit.labels, eval.labels, scorer, owns_engine=True,
+                   observation=observation)
 
     def _observation(self, cube_states: np.ndarray | None) -> np.ndarray:
+        if self.observation == "knot":
+            return knot_observation(self.knot)
         features = np.zeros((self.batch_size, len(FEATURES)))
         failed = np.zeros(self.batch_size, dtype=bool)
         if cube_states is not None:  # None at the start: every cube at rest at its start

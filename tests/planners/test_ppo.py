@@ -1,33 +1,30 @@
-"""Tests of the PPO planner: settings, determinism, resume (real simulations, tiny budgets)."""
+"""Tests of the PPO planner: settings, learning, determinism, resume.
+
+Most run on the Drake-free synthetic objective (:mod:`cc_drake.rl.synthetic`, best plan
+known, in seconds); one module fixture runs real simulations at a tiny budget.
+"""
 
 import dataclasses
+import subprocess
+import sys
 
 import numpy as np
 import pytest
 import torch
 
 from cc_drake.planners import CEMConfig, PPOConfig, PPOPlanner
+from cc_drake.planners.ppo_config import PPO_PRESETS, ppo_preset
 from cc_drake.rl import CausalCuriosityEnv
-from cc_drake.scenarios import get_scenario, sample_object_sets
+from cc_drake.rl.synthetic import QuadraticObjective, SyntheticEngine, known_best_plan
 
-TINY = PPOConfig(n_iterations=3, checkpoint_every=2, seed=0)
-
-
-@pytest.fixture(scope="module")
-def env():
-    sets = sample_object_sets(get_scenario("rq1/mass"), seed=0, fit=(1, 1), eval=(1, 2))
-    env = CausalCuriosityEnv.from_objects(sets.fit, sets.eval, backend="serial")
-    yield env
-    env.close()
+SMALL = ppo_preset("default", n_iterations=6, episodes_per_update=2, checkpoint_every=2)
+"""3 updates of 2 episodes, checkpoints after updates 2 and 3."""
 
 
-@pytest.fixture(scope="module")
-def uninterrupted(env, tmp_path_factory):
-    planner = PPOPlanner(TINY)
-    state_dir = tmp_path_factory.mktemp("uninterrupted")
-    records = []
-    result = planner.train(env, state_dir=state_dir, callback=records.append)
-    return planner, result, records, state_dir
+def synthetic_env(config: PPOConfig, objective=None) -> CausalCuriosityEnv:
+    objective = QuadraticObjective(known_best_plan()) if objective is None else objective
+    return CausalCuriosityEnv(SyntheticEngine(4), reward_fn=objective,
+                              observation=config.observation)
 
 
 def curve(result):
@@ -40,64 +37,194 @@ def parameters(planner):
 
 def assert_same_run(planner_a, result_a, planner_b, result_b):
     assert curve(result_a) == curve(result_b)
+    assert result_a.updates == result_b.updates
+    np.testing.assert_array_equal(result_a.plan, result_b.plan)
     np.testing.assert_array_equal(result_a.policy_plan, result_b.policy_plan)
     np.testing.assert_array_equal(result_a.best_plan, result_b.best_plan)
-    assert result_a.policy_reward == result_b.policy_reward
+    assert (result_a.policy_reward, result_a.plan_source) == (result_b.policy_reward,
+                                                              result_b.plan_source)
     a, b = parameters(planner_a), parameters(planner_b)
     assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
 
 
-def test_defaults_are_the_paper_settings():
-    config = PPOConfig()
-    kwargs = config.sb3_kwargs()
-    assert config.n_iterations == 500
+# --- settings -------------------------------------------------------------------------
+
+
+def test_importing_the_config_imports_neither_torch_nor_pydrake():
+    code = ("import sys; from cc_drake.planners import PPOConfig, PPO_PRESETS, ppo_preset; "
+            "PPOConfig(); print(sorted(m for m in ('torch', 'pydrake', 'stable_baselines3') "
+            "if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "[]"
+
+
+def test_paper_preset_is_the_paper_and_default_the_learning_configuration():
+    kwargs = PPO_PRESETS["paper"].sb3_kwargs()
+    assert PPO_PRESETS["paper"].n_iterations == 500 and PPO_PRESETS["paper"].n_updates == 500
     assert (kwargs["gamma"], kwargs["ent_coef"], kwargs["learning_rate"]) == (0.9995, 0.0, 5e-5)
     assert (kwargs["vf_coef"], kwargs["max_grad_norm"], kwargs["n_epochs"]) == (0.5, 10.0, 4)
-    assert kwargs["policy_kwargs"] == {"net_arch": {"pi": [256, 128], "vf": [256, 128]}}
+    assert kwargs["policy_kwargs"] == {"net_arch": {"pi": [256, 128], "vf": [256, 128]},
+                                       "log_std_init": 0.0}  # SB3's std 1
     assert (kwargs["n_steps"], kwargs["batch_size"], kwargs["normalize_advantage"]) == (6, 6, False)
-    assert PPOConfig.matching_cem(CEMConfig()).n_iterations == 500  # 100 x 5 plans
-    assert PPOConfig.matching_cem(CEMConfig(n_plans=4, n_iterations=3, seed=2)).seed == 2
-    with pytest.raises(ValueError, match="n_iterations"):
-        PPOConfig(n_iterations=0)
-    with pytest.raises(ValueError, match="gamma"):
-        PPOConfig(gamma=1.5)
+    assert (PPO_PRESETS["paper"].observation, PPO_PRESETS["paper"].report) == ("batch", "policy")
+    default = PPO_PRESETS["default"]
+    assert default == PPOConfig()
+    assert (default.n_iterations, default.episodes_per_update, default.n_updates) == (50, 5, 10)
+    assert default.sb3_kwargs()["n_steps"] == 30 and default.sb3_kwargs()["normalize_advantage"]
+    assert (default.observation, default.report) == ("knot", "best")
 
 
-def test_training_records_every_iteration_and_the_best_plan(uninterrupted, env):
+def test_presets_are_copied_and_matching_cem_sets_the_budget_and_seed():
+    copy = ppo_preset("default")
+    copy.net_arch.append(7)
+    assert PPO_PRESETS["default"].net_arch == [256, 128]
+    matched = PPOConfig.matching_cem(CEMConfig(n_plans=5, n_iterations=100, seed=3),
+                                     PPO_PRESETS["paper"])
+    assert (matched.n_iterations, matched.seed, matched.learning_rate) == (500, 3, 5e-5)
+
+
+@pytest.mark.parametrize("preset", ["paper", "default"])
+def test_round_trips_through_drakes_typed_yaml(preset):
+    from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
+
+    config = ppo_preset(preset, seed=17)
+    loaded = yaml_load_typed(schema=PPOConfig, data=yaml_dump_typed(config))
+    loaded.validate()
+    assert loaded == config and isinstance(loaded.net_arch, list)
+
+
+@pytest.mark.parametrize(("field", "value", "message"), [
+    ("learning_rate", -1, "PPOConfig.learning_rate must be > 0, got -1"),
+    ("learning_rate", 0.0, "PPOConfig.learning_rate must be > 0, got 0.0"),
+    ("learning_rate", float("nan"), "PPOConfig.learning_rate must be a finite number, got nan"),
+    ("learning_rate", "fast", "PPOConfig.learning_rate must be a finite number, got 'fast'"),
+    ("ent_coef", -0.1, "PPOConfig.ent_coef must be >= 0, got -0.1"),
+    ("n_iterations", 0, "PPOConfig.n_iterations must be an int >= 1, got 0"),
+    ("n_iterations", 7, "PPOConfig.n_iterations must be a multiple of episodes_per_update"),
+    ("gamma", 1.5, "PPOConfig.gamma must be in (0, 1]"),
+    ("net_arch", [], "PPOConfig.net_arch must be a non-empty list"),
+    ("net_arch", (64, 64), "PPOConfig.net_arch must be a non-empty list"),
+    ("observation", "pixels", "PPOConfig.observation must be one of batch, knot"),
+    ("report", "last", "PPOConfig.report must be one of policy, best"),
+    ("normalize_advantage", 1, "PPOConfig.normalize_advantage must be a bool"),
+    ("seed", -1, "PPOConfig.seed must be an int >= 0"),
+])
+def test_bad_values_are_refused_naming_the_field(field, value, message):
+    with pytest.raises(ValueError, match=f"^{message.replace('(', '.').replace(')', '.')}"):
+        PPOConfig(**{field: value})
+    config = PPOConfig()  # as yaml_load_typed does: fields set after construction
+    setattr(config, field, value)
+    with pytest.raises(ValueError, match=f"PPOConfig.{field} must be"):
+        config.validate()
+
+
+def test_an_env_with_another_observation_is_refused():
+    env = synthetic_env(ppo_preset("paper"))  # "batch": 36 numbers
+    with pytest.raises(ValueError, match=r"shape \(36,\), not \(7,\)"):
+        PPOPlanner(ppo_preset("default")).setup(env)
+
+
+# --- learning on the synthetic objective ----------------------------------------------
+
+
+def deterministic_rewards(config: PPOConfig, objective) -> list[float]:
+    """The deterministic policy's reward before training and after each update."""
+    env = synthetic_env(config, objective)
+    planner = PPOPlanner(config)
+    planner.setup(env)
+    rewards = [planner.plan_on(env)[1]]
+    while planner.update < config.n_updates:
+        planner.learn(1)
+        rewards.append(planner.plan_on(env)[1])
+    return rewards
+
+
+def test_the_default_configuration_improves_the_deterministic_policy():
+    # The best plan (entries ±0.8) scores 1, the all-zero plan (the untrained policy) 0.
+    # (With best entries ±0.5, closer than the exploration std 1, the default climbs to
+    # ~0.15 in 25 episodes and falls back: docs/ppo.md.)
+    objective = QuadraticObjective(known_best_plan(amplitude=0.8))
+    rewards = deterministic_rewards(ppo_preset("default", seed=0), objective)
+    assert len(rewards) == 11 and abs(rewards[0]) < 0.01
+    assert rewards[-1] > 0.1 and np.mean(rewards[-3:]) > np.mean(rewards[1:4]) + 0.05
+    # At the same budget the paper's settings hardly leave the zero plan.
+    paper = deterministic_rewards(ppo_preset("paper", n_iterations=50, seed=0), objective)
+    assert max(abs(r) for r in paper) < 0.05
+
+
+def test_update_records_show_where_the_policy_is():
+    planner = PPOPlanner(SMALL)
+    result = planner.train(synthetic_env(SMALL))
+    assert [u.update for u in result.updates] == [0, 1, 2]
+    assert [r.update for r in result.history] == [0, 0, 1, 1, 2, 2]
+    first = result.updates[0]
+    assert first.reward_max == max(r.reward for r in result.history[:2])
+    assert first.advantage_min <= first.advantage_mean <= first.advantage_max
+    assert 0.9 < first.policy_std < 1.1 and first.approx_kl > 0 and first.mean_abs > 0
+    # "knot" observations: the last update's mean actions are the deterministic plan.
+    assert result.updates[-1].mean_max == pytest.approx(np.abs(result.policy_plan).max(), 1e-6)
+
+
+def test_the_reported_plan_is_the_best_of_the_policy_and_the_episodes():
+    objective = QuadraticObjective(known_best_plan())
+    for report in ("best", "policy"):
+        config = dataclasses.replace(SMALL, report=report)
+        result = PPOPlanner(config).train(synthetic_env(config, objective))
+        candidates = [result.policy_reward, *(r.reward for r in result.history)]
+        if report == "best":
+            assert result.plan_reward == max(candidates)
+        else:
+            assert (result.plan_source, result.plan_reward) == ("policy", result.policy_reward)
+        assert objective.reward(result.plan) == result.plan_reward  # open loop, replayable
+        if result.plan_source == "episode":
+            np.testing.assert_array_equal(result.plan, result.best_plan)
+            assert result.history[result.plan_iteration].reward == result.plan_reward
+
+
+# --- determinism and resume ------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def uninterrupted(tmp_path_factory):
+    planner, records = PPOPlanner(SMALL), []
+    state_dir = tmp_path_factory.mktemp("uninterrupted")
+    result = planner.train(synthetic_env(SMALL), state_dir=state_dir, callback=records.append)
+    return planner, result, records, state_dir
+
+
+def test_training_records_every_episode_and_the_best_plan(uninterrupted):
     planner, result, records, state_dir = uninterrupted
-    assert [r.iteration for r in result.history] == [0, 1, 2] and records == result.history
+    assert [r.iteration for r in result.history] == list(range(6)) and records == result.history
     rewards = [r.reward for r in result.history]
     assert result.best_reward == max(rewards) == result.history[-1].best_so_far
     assert result.best_iteration == rewards.index(max(rewards))
-    assert result.best_plan.shape == result.policy_plan.shape == (6, 9)
+    assert result.best_plan.shape == result.policy_plan.shape == result.plan.shape == (6, 9)
     assert np.all(np.abs(result.policy_plan) <= 1.0)
-    # The deterministic policy's plan, replayed open loop on the batch, gives its reward.
-    assert planner.plan_on(env)[1] == result.policy_reward
     assert result.timing["update_seconds"] > 0 and result.timing["collect_seconds"] > 0
     assert (state_dir / "ppo_checkpoint.pkl").exists()
 
 
-def test_same_seed_gives_the_same_curve_and_plan_and_restores_global_state(uninterrupted, env):
+def test_same_seed_gives_the_same_curve_and_plan_and_restores_global_state(uninterrupted):
     planner, result, _, _ = uninterrupted
     np.random.seed(123)  # noqa: NPY002 (checks that training leaves the caller's state alone)
     before = np.random.get_state()[1].copy()  # noqa: NPY002
     threads = torch.get_num_threads()
-    again = PPOPlanner(TINY)
+    env = synthetic_env(SMALL)
+    again = PPOPlanner(SMALL)
     again.setup(env)
     again.learn(1)
     again.plan_on(env)  # a look at the policy mid-training changes nothing
-    again.learn(5)  # capped at n_iterations
+    again.learn(5)  # capped at n_updates
     assert_same_run(planner, result, again, again.result(env))
     np.testing.assert_array_equal(np.random.get_state()[1], before)  # noqa: NPY002
     assert torch.get_num_threads() == threads
 
 
-def test_another_seed_gives_another_network(env):
-    planners = [PPOPlanner(dataclasses.replace(TINY, seed=seed)) for seed in (0, 1, 0)]
-    for planner in planners:
-        planner.setup(env)
-    weights = [parameters(planner) for planner in planners]
-    assert all(torch.equal(weights[0][k], weights[2][k]) for k in weights[0])
+def test_another_seed_gives_another_network_and_curve(uninterrupted):
+    _, result, _, _ = uninterrupted
+    other = PPOPlanner(dataclasses.replace(SMALL, seed=1))
+    assert curve(other.train(synthetic_env(SMALL))) != curve(result)
+    weights = [parameters(p) for p in (uninterrupted[0], other)]
     assert not torch.equal(weights[0]["action_net.weight"], weights[1]["action_net.weight"])
 
 
@@ -105,115 +232,49 @@ class Interrupt(Exception):
     pass
 
 
-@pytest.mark.slow
-def test_resume_equals_an_uninterrupted_run(uninterrupted, env, tmp_path):
+def test_resume_equals_an_uninterrupted_run(uninterrupted, tmp_path):
     planner, result, _, finished_dir = uninterrupted
-    score, calls = env.reward_fn, []
+    objective, calls = QuadraticObjective(known_best_plan()), []
 
-    def interrupted_score(episode):
+    def interrupted(episode):
         calls.append(1)
-        if len(calls) == 3:  # during iteration 2, after the checkpoint of iterations 0-1
+        if len(calls) == 6:  # during update 2 (episodes 4-5), after the checkpoint of 0-1
             raise Interrupt
-        return score(episode)
+        return objective(episode)
 
-    env.reward_fn = interrupted_score
-    try:
-        with pytest.raises(Interrupt):
-            PPOPlanner(TINY).train(env, state_dir=tmp_path)
-    finally:
-        env.reward_fn = score
+    with pytest.raises(Interrupt):
+        PPOPlanner(SMALL).train(synthetic_env(SMALL, interrupted), state_dir=tmp_path)
     with pytest.raises(ValueError, match="config"):
-        PPOPlanner(dataclasses.replace(TINY, seed=5)).train(env, state_dir=tmp_path)
-    resumed, records = PPOPlanner(TINY), []
-    resumed_result = resumed.train(env, state_dir=tmp_path, callback=records.append)
-    assert [r.iteration for r in records] == [2]
+        PPOPlanner(dataclasses.replace(SMALL, seed=5)).train(synthetic_env(SMALL),
+                                                            state_dir=tmp_path)
+    resumed, records = PPOPlanner(SMALL), []
+    resumed_result = resumed.train(synthetic_env(SMALL), state_dir=tmp_path,
+                                   callback=records.append)
+    assert [r.iteration for r in records] == [4, 5]
     assert_same_run(planner, result, resumed, resumed_result)
     # A finished run resumes to the same result without training again.
-    finished, records = PPOPlanner(TINY), []
-    assert_same_run(planner, result, finished, finished.train(env, state_dir=finished_dir,
-                                                              callback=records.append))
+    finished, records = PPOPlanner(SMALL), []
+    assert_same_run(planner, result, finished, finished.train(
+        synthetic_env(SMALL), state_dir=finished_dir, callback=records.append))
     assert records == []
 
 
-def experiment(out, *extra):
-    from cc_drake.cli import main
-
-    return main(["experiment", "rq1", "--planner", "ppo", "--factor", "mass", "--profile",
-                 "quick", "--iterations", "1", "--plans", "2", "--objects", "2", "--out",
-                 str(out), "--quiet", *extra])
+# --- real simulations ------------------------------------------------------------------
 
 
-def policy_weights(path):
-    from stable_baselines3 import PPO
+@pytest.mark.parametrize("preset", ["paper", "default"])
+def test_trains_on_real_simulations_reproducibly(preset):
+    from cc_drake.scenarios import get_scenario, sample_object_sets
 
-    return PPO.load(path, device="cpu").policy.state_dict()
-
-
-@pytest.mark.slow
-def test_cli_experiment_with_ppo_writes_the_results_and_resumes_exactly(tmp_path, monkeypatch):
-    import json
-
-    from cc_drake.rl.experiment_planner import ExperimentPPO
-
-    # Budget: quick profile with CEM 2 plans x 1 iteration -> 2 PPO batch episodes.
-    assert experiment(tmp_path / "a") == 0
-    seed_dir = tmp_path / "a" / "cells" / "rq1_mass" / "seed_0"
-    for name in ("policy.zip", "learning_curve.csv", "best_plan.npy", "test_scores.json",
-                 "iterations.csv", "checkpoint.json", "ppo_summary.json"):
-        assert (seed_dir / name).exists(), name
-    assert [p.name for p in seed_dir.glob("ppo_state_*.pkl")] == ["ppo_state_000002.pkl"]
-    curve = (seed_dir / "learning_curve.csv").read_text().splitlines()
-    assert curve[0] == "iteration,reward,c,s,n_failed" and len(curve) == 3
-    scores = json.loads((seed_dir / "test_scores.json").read_text())
-    summary = json.loads((seed_dir / "ppo_summary.json").read_text())
-    assert scores["planner"] == "ppo" and 0.0 <= scores["f1"] <= 1.0
-    np.testing.assert_array_equal(np.load(seed_dir / "best_plan.npy"), summary["test_batch_plan"])
-    # The closed-loop episode on fit + test objects scores exactly as the runner's replay.
-    closed_loop = summary["test_scores"]["policy_plan"]
-    assert (closed_loop["f1"], closed_loop["silhouette"], closed_loop["reward"]) == (
-        scores["f1"], scores["silhouette"], scores["reward"])
-    assert set(summary["test_scores"]["best_training_plan"]) >= {"f1", "silhouette", "reward", "degenerate"}
-    assert "| mass |" in (tmp_path / "a" / "table.md").read_text().lower()
-    with pytest.raises(ValueError, match="not a PPO state"):
-        ExperimentPPO(n_iterations=2).check_state({"cem": {}}, seed=0)
-
-    # Killed during iteration 1 (before its checkpoint), then rerun: the same results.
-    snapshot, calls = PPOPlanner.snapshot, []
-
-    def killed(self):
-        calls.append(1)
-        if len(calls) == 2:
-            raise KeyboardInterrupt
-        return snapshot(self)
-
-    monkeypatch.setattr(PPOPlanner, "snapshot", killed)
-    assert experiment(tmp_path / "b") == 130
-    monkeypatch.setattr(PPOPlanner, "snapshot", snapshot)
-    resumed_dir = tmp_path / "b" / "cells" / "rq1_mass" / "seed_0"
-    assert len(json.loads((resumed_dir / "checkpoint.json").read_text())["rows"]) == 1
-    assert experiment(tmp_path / "b") == 0
-    assert_same_seed_results(seed_dir, resumed_dir)
-
-
-def assert_same_seed_results(a, b):
-    """Two seed folders hold the same results, wall-clock timings aside."""
-    import json
-
-    from cc_drake.experiment.protocol import ITERATION_COLUMNS
-
-    assert (a / "learning_curve.csv").read_text() == (b / "learning_curve.csv").read_text()
-    summaries = [json.loads((d / "ppo_summary.json").read_text()) for d in (a, b)]
-    for summary in summaries:
-        summary.pop("timing_this_session")
-    assert summaries[0] == summaries[1]
-    np.testing.assert_array_equal(np.load(a / "best_plan.npy"), np.load(b / "best_plan.npy"))
-    scores = [json.loads((d / "test_scores.json").read_text()) for d in (a, b)]
-    triples = [(score["f1"], score["silhouette"], score["reward"]) for score in scores]
-    assert triples[0] == triples[1]
-    timing = {"seconds", "sim_seconds", "score_seconds"}
-    assert timing <= set(ITERATION_COLUMNS)
-    rows = [[{k: v for k, v in row.items() if k not in timing}
-             for row in json.loads((d / "checkpoint.json").read_text())["rows"]] for d in (a, b)]
-    assert rows[0] == rows[1]
-    weights = [policy_weights(d / "policy.zip") for d in (a, b)]
-    assert all(torch.equal(weights[0][k], weights[1][k]) for k in weights[0])
+    sets = sample_object_sets(get_scenario("rq1/mass"), seed=0, fit=(1, 1), eval=(1, 2))
+    config = ppo_preset(preset, n_iterations=2, episodes_per_update=2 if preset == "default" else 1)
+    results = []
+    for _ in range(2):
+        with CausalCuriosityEnv.from_objects(sets.fit, sets.eval, backend="serial",
+                                             observation=config.observation) as env:
+            planner = PPOPlanner(config)
+            result = planner.train(env)
+            # The reported plan, replayed open loop on the batch, gives its reward.
+            assert env.reward_fn(env.engine.run(result.plan)[0])[0] == result.plan_reward
+        results.append((planner, result))
+    assert_same_run(*results[0], *results[1])

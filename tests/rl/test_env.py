@@ -150,3 +150,29 @@ def test_labels_must_match_the_engine_and_be_scorable(env):
     with pytest.raises(ValueError, match="either reward_fn"):
         CausalCuriosityEnv(env.engine, [0, 1], [0, 1, 0], reward_fn=final_x)
     assert isinstance(env.observation_space, gym.spaces.Box)
+
+
+def test_knot_observation_is_the_one_hot_only_and_passes_check_env():
+    from cc_drake.rl.synthetic import QuadraticObjective, SyntheticEngine, known_best_plan
+
+    env = CausalCuriosityEnv(SyntheticEngine(3), reward_fn=QuadraticObjective(known_best_plan()),
+                             observation="knot")
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        gymnasium_check_env(env, skip_render_check=True)
+        sb3_check_env(env, warn=True)
+    assert [str(w.message) for w in caught] == []
+    observations, rewards, terminated, _, info = run_episode(env, known_best_plan())
+    np.testing.assert_array_equal(observations, np.eye(7, dtype=np.float32))
+    assert terminated and rewards[-1] == info["reward"] == 1.0
+    with pytest.raises(ValueError, match="observation 'pixels' is unknown"):
+        CausalCuriosityEnv(env.engine, reward_fn=final_x, observation="pixels")
+
+
+def test_batch_observation_of_the_synthetic_engine_follows_the_actions():
+    from cc_drake.rl.synthetic import SyntheticEngine
+
+    env = CausalCuriosityEnv(SyntheticEngine(3), reward_fn=final_x)
+    observations, *_ = run_episode(env, np.full((6, 9), 0.5, np.float32))
+    assert observations.shape == (7, OBSERVATION_DIM)
+    assert np.all(observations[1:, 8] > 0) and np.all(np.diff(observations[1:, 8]) > 0)  # dx
