@@ -7,31 +7,57 @@
     DIR/cells/<cell>/seed_<k>/      scenario.yaml, checkpoint.json, iterations.csv,
                                     best_plan.npy, test_scores.json,
                                     test_trajectories.npy, test_labels.npy
-    DIR/results.json, results.csv   one row per cell x seed
-    DIR/summary.csv                 per cell: mean ± std over seeds, the paper's values
+    DIR/results.json, results.csv   one row per cell x seed (RESULT_COLUMNS)
+    DIR/summary.csv                 per cell: mean ± std over seeds, the paper's values,
+                                    seed counts, ranges (SUMMARY_COLUMNS)
     DIR/table.md                    the paper's table layout, the paper's value beside ours
 
-Standard deviations are over seeds with ddof = 0 (0 for a single seed).
+Standard deviations are over seeds with ddof = 0 (0 for a single seed). Folders written
+before the rename of ``c, s, r`` to ``f1, silhouette, reward`` are read as well
+(:func:`normalise_row`). The tables themselves are :mod:`cc_drake.experiment.tables`.
+
+summary.csv's columns beyond the means: ``n_degenerate`` (seeds whose test clustering
+was degenerate, ``degenerate`` not null in test_scores.json) and ``n_failed_seeds``
+(seeds with failed episodes, ``n_failed`` > 0), both empty when the rows do not say;
+``range`` (our two groups' ranges as the paper writes them, from the cell's
+scenario.yaml), ``paper_range`` and ``range_matches_paper`` (whether ours round to the
+paper's; empty where the paper gives no range).
 """
 
 from __future__ import annotations
 
 import platform
 import subprocess
-from collections.abc import Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from importlib import metadata
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from cc_drake.experiment.files import write_csv_atomic, write_json_atomic, write_text_atomic
-from cc_drake.experiment.paper import cell_metadata, paper_results, paper_values
+from cc_drake.experiment.files import (
+    read_json,
+    write_csv_atomic,
+    write_json_atomic,
+    write_text_atomic,
+)
+from cc_drake.experiment.paper import (
+    format_range_groups,
+    paper_range,
+    paper_values,
+    range_groups,
+    range_text,
+    ranges_agree,
+)
 
 __all__ = [
+    "LEGACY_KEYS",
     "RESULT_COLUMNS",
     "SUMMARY_COLUMNS",
+    "attach_seed_details",
     "cell_folder_name",
+    "cell_scenarios",
+    "normalise_row",
     "render_table",
     "software_versions",
     "summarize",
@@ -39,12 +65,17 @@ __all__ = [
 ]
 
 RESULT_COLUMNS: tuple[str, ...] = (
-    "rq", "cell", "factor", "planner", "seed", "f1", "silhouette", "reward", "best_search_reward", "seconds",
+    "rq", "cell", "factor", "planner", "seed", "f1", "silhouette", "reward", "best_search_reward",
+    "seconds", "degenerate", "n_failed",
 )
 SUMMARY_COLUMNS: tuple[str, ...] = (
     "rq", "cell", "factor", "planner", "n_seeds", "f1_mean", "f1_std", "clust_mean",
-    "clust_std", "r_mean", "r_std", "paper_f1", "paper_clust",
+    "clust_std", "r_mean", "r_std", "paper_f1", "paper_clust", "n_degenerate",
+    "n_failed_seeds", "range", "paper_range", "range_matches_paper",
 )
+LEGACY_KEYS: dict[str, str] = {"c": "f1", "s": "silhouette", "r": "reward"}
+"""Keys of folders written before the rename, and what they are now."""
+REQUIRED_KEYS: tuple[str, ...] = ("rq", "cell", "planner", "seed", "f1", "silhouette", "reward")
 
 
 def cell_folder_name(cell: str) -> str:
@@ -81,16 +112,94 @@ def software_versions() -> dict[str, Any]:
     return versions
 
 
-def _stats(values: Sequence[float]) -> tuple[float, float]:
-    array = np.asarray(values, dtype=float)
+def normalise_row(row: Mapping[str, Any], *, source: str = "a results row") -> dict[str, Any]:
+    """A copy of a results row (or test_scores.json) with the legacy keys ``c, s, r``
+    renamed to ``f1, silhouette, reward`` (a new key present as well wins).
+
+    >>> normalise_row({"cell": "rq1/mass", "c": 1.0, "s": 0.9, "r": 1.09})
+    {'cell': 'rq1/mass', 'f1': 1.0, 'silhouette': 0.9, 'reward': 1.09}
+
+    Raises:
+        ValueError: not a mapping (the message names ``source``).
+    """
+    if not isinstance(row, Mapping):
+        raise ValueError(f"{source} is not a mapping: {row!r}")
+    return {LEGACY_KEYS.get(key, key): value for key, value in row.items()
+            if not (key in LEGACY_KEYS and LEGACY_KEYS[key] in row)}
+
+
+def _seed_folder(out: Path, cell: str, seed: int) -> Path:
+    return Path(out) / "cells" / cell_folder_name(cell) / f"seed_{seed}"
+
+
+def attach_seed_details(out: Path, rows: Iterable[Mapping[str, Any]]) -> list[dict[str, Any]]:
+    """The rows with ``degenerate`` and ``n_failed`` taken from each seed's
+    ``test_scores.json`` where the row lacks them (rows of older runners did); left out
+    when that file lacks them too (unknown, shown as "?")."""
+    completed = []
+    for row in rows:
+        row = dict(row)
+        path = _seed_folder(out, row["cell"], row["seed"]) / "test_scores.json"
+        if ("degenerate" not in row or "n_failed" not in row) and path.is_file():
+            scores = read_json(path, what="test scores")
+            if isinstance(scores, Mapping):
+                for key in ("degenerate", "n_failed"):
+                    if key in scores:
+                        row.setdefault(key, scores[key])
+        completed.append(row)
+    return completed
+
+
+def cell_scenarios(out: Path, cells: Iterable[str]) -> dict[str, Any]:
+    """Each cell's scenario, read from the ``scenario.yaml`` of its lowest seed that has
+    one (the ranges are the same for every seed); cells without one are left out."""
+    from cc_drake.scenarios import read_scenario
+
+    scenarios = {}
+    for cell in dict.fromkeys(cells):
+        folder = Path(out) / "cells" / cell_folder_name(cell)
+        files = sorted(folder.glob("seed_*/scenario.yaml"),
+                       key=lambda p: int(p.parent.name.removeprefix("seed_"))
+                       if p.parent.name.removeprefix("seed_").isdigit() else -1)
+        if files:
+            scenarios[cell] = read_scenario(files[0])
+    return scenarios
+
+
+def _stats(values: Sequence[Any]) -> tuple[float, float]:
+    array = np.asarray(values, dtype=float)  # None (a NaN written as null) -> NaN
     return float(array.mean()), float(array.std())
 
 
-def summarize(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
-    """Per cell (first-seen order): mean ± std of c, s, r over its seeds and the paper's
-    F1 and clustering score for the row's planner (None when the paper has none)."""
+def _count(group: Sequence[Mapping[str, Any]], key: str, flagged) -> int | None:
+    """How many rows are flagged, or None when a row does not say."""
+    if any(key not in row for row in group):
+        return None
+    return sum(1 for row in group if flagged(row[key]))
+
+
+def _ranges(cell: str, scenario) -> dict[str, Any]:
+    paper = paper_range(cell)
+    entry = {"range": None, "paper_range": None if paper is None else format_range_groups(paper),
+             "range_matches_paper": None}
+    if scenario is not None:
+        entry["range"] = range_text(scenario)
+        ours = range_groups(scenario)
+        if paper is not None:
+            entry["range_matches_paper"] = len(ours) == 1 and ranges_agree(
+                next(iter(ours.values())), paper)
+    return entry
+
+
+def summarize(rows: Sequence[Mapping[str, Any]], *,
+              scenarios: Mapping[str, Any] | None = None) -> list[dict[str, Any]]:
+    """Per cell and planner (first-seen order): mean ± std of F1, clustering score and
+    reward over its seeds, the paper's F1 and clustering score for the row's planner
+    (None when the paper has none), the seed counts and the ranges (SUMMARY_COLUMNS).
+    ``scenarios``: cell -> scenario (:func:`cell_scenarios`) for the ranges."""
     cells: dict[tuple[str, str], list[dict[str, Any]]] = {}
     for row in rows:
+        row = normalise_row(row)
         cells.setdefault((row["cell"], row["planner"]), []).append(row)
     summary = []
     for (cell, planner), group in cells.items():
@@ -99,10 +208,13 @@ def summarize(rows: Sequence[dict[str, Any]]) -> list[dict[str, Any]]:
         )
         paper_f1, paper_clust = paper_values(cell, planner)
         summary.append({
-            "rq": group[0]["rq"], "cell": cell, "factor": group[0]["factor"],
+            "rq": group[0]["rq"], "cell": cell, "factor": group[0].get("factor", ""),
             "planner": planner, "n_seeds": len(group), "f1_mean": f1_mean, "f1_std": f1_std,
             "clust_mean": cl_mean, "clust_std": cl_std, "r_mean": r_mean, "r_std": r_std,
             "paper_f1": paper_f1, "paper_clust": paper_clust,
+            "n_degenerate": _count(group, "degenerate", lambda value: value is not None),
+            "n_failed_seeds": _count(group, "n_failed", lambda value: bool(value)),
+            **_ranges(cell, (scenarios or {}).get(cell)),
         })
     return summary
 
@@ -115,13 +227,20 @@ def _csv_value(value: Any) -> str:
     return str(value)
 
 
-def write_results(out: Path, rows: Sequence[dict[str, Any]], *, rq: str) -> str:
-    """Write results.json/.csv, summary.csv and table.md; returns the table text."""
+def write_results(out: Path, rows: Sequence[Mapping[str, Any]], *, rq: str) -> str:
+    """Write results.json/.csv, summary.csv and table.md; returns the table text.
+
+    Rows may use the legacy keys; ``degenerate`` and ``n_failed`` are filled in from
+    the seeds' test_scores.json when a row lacks them. Raises ValueError for no rows.
+    """
     out = Path(out)
-    write_json_atomic(out / "results.json", list(rows))
+    if not rows:
+        raise ValueError(f"{out}: no finished cell x seed to write results for")
+    rows = attach_seed_details(out, [normalise_row(row) for row in rows])
+    write_json_atomic(out / "results.json", rows)
     write_csv_atomic(out / "results.csv", RESULT_COLUMNS,
-                     [[_csv_value(row[k]) for k in RESULT_COLUMNS] for row in rows])
-    summary = summarize(rows)
+                     [[_csv_value(row.get(k)) for k in RESULT_COLUMNS] for row in rows])
+    summary = summarize(rows, scenarios=cell_scenarios(out, [row["cell"] for row in rows]))
     write_csv_atomic(out / "summary.csv", SUMMARY_COLUMNS,
                      [[_csv_value(row[k]) for k in SUMMARY_COLUMNS] for row in summary])
     table = render_table(rq, summary)
@@ -129,81 +248,12 @@ def write_results(out: Path, rows: Sequence[dict[str, Any]], *, rq: str) -> str:
     return table
 
 
-def _entry(row: dict[str, Any] | None, which: str) -> str:
-    """"0.98 ± 0.03 (paper 1.00)": F1 with 2 decimals, the clustering score with 3."""
-    if row is None:
-        return "—"
-    key, digits = ("f1", 2) if which == "f1" else ("clust", 3)
-    paper = row[f"paper_{key}"]
-    text = f"{row[f'{key}_mean']:.{digits}f} ± {row[f'{key}_std']:.{digits}f}"
-    return text + (f" (paper {paper:.{digits}f})" if paper is not None else " (paper —)")
+def render_table(rq: str, summary: Sequence[Mapping[str, Any]]) -> str:
+    """The summary as Markdown in the layout of the paper's table(s) for ``rq``, one
+    column group per planner (CEM, then PPO); see :func:`cc_drake.experiment.tables
+    .render_tables`."""
+    from cc_drake.experiment.tables import columns_by_planner, render_tables
 
-
-def _markdown(header: Sequence[str], body: Sequence[Sequence[str]]) -> str:
-    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    lines += ["| " + " | ".join(cells) + " |" for cells in body]
-    return "\n".join(lines) + "\n"
-
-
-def _caption(title: str, summary: Sequence[dict[str, Any]]) -> str:
-    seeds = sorted({row["n_seeds"] for row in summary})
-    planners = ", ".join(sorted({row["planner"].upper() for row in summary}))
-    return (
-        f"# {title}\n\n{planners}: test-set F1 and clustering score (silhouette S of the "
-        f"test set), mean ± std over {'/'.join(map(str, seeds))} seed(s); the paper's "
-        "value in brackets.\n\n"
-    )
-
-
-def render_table(rq: str, summary: Sequence[dict[str, Any]]) -> str:
-    """The summary as Markdown in the layout of the paper's table for ``rq``."""
     if not summary:
-        return "# No finished cells yet\n"
-    planners = list(dict.fromkeys(row["planner"] for row in summary))
-    by_cell = {(row["cell"], row["planner"]): row for row in summary}
-    if rq == "rq4":
-        return _caption("RQ4, multiple factors (the paper's Tables 5-8)", summary) + "\n".join(
-            _rq4_matrix(summary, by_cell, planner, which)
-            for planner in planners for which in ("f1", "clust")
-        )
-    header, body = [_first_column(rq)], []
-    for planner in planners:
-        header += [f"{planner.upper()} F1", f"{planner.upper()} clustering score"]
-    for cell in dict.fromkeys(row["cell"] for row in summary):
-        cells = [_row_label(rq, cell)]
-        for planner in planners:
-            row = by_cell.get((cell, planner))
-            cells += [_entry(row, "f1"), _entry(row, "clust")]
-        body.append(cells)
-    titles = {"rq1": "RQ1, full range (the paper's Table 2)",
-              "rq2": "RQ2, granularity (the paper's Table 3)",
-              "rq3": "RQ3, gap between the groups (the paper's Table 4)",
-              "rq5": "RQ5, causal models (the paper's Table 9)"}
-    return _caption(titles[rq], summary) + _markdown(header, body)
-
-
-def _first_column(rq: str) -> str:
-    return {"rq1": "factor", "rq2": "factor (chain, level)", "rq3": "factor (level)",
-            "rq5": "clustering (model: clustered by)"}[rq]
-
-
-def _row_label(rq: str, cell: str) -> str:
-    meta = cell_metadata(cell)
-    if rq == "rq2":
-        return f"{meta['factor']} ({meta['chain']}, {meta['level']})"
-    if rq == "rq3":
-        return f"{meta['factor']} ({meta['level']})"
-    if rq == "rq5":
-        entry = paper_results()["rq5_causal"].get(meta["clustering"], {})
-        return f"{meta['clustering']} ({entry.get('model', '?')}: {entry.get('cluster', '?')})"
-    return meta["factor"]
-
-
-def _rq4_matrix(summary, by_cell, planner: str, which: str) -> str:
-    """Rows: main factor; columns: secondary factor (the paper's RQ4 layout)."""
-    mains = list(dict.fromkeys(cell_metadata(r["cell"])["factor"] for r in summary))
-    seconds = list(dict.fromkeys(cell_metadata(r["cell"])["secondary"] for r in summary))
-    body = [[main] + [_entry(by_cell.get((f"rq4/{main}/{s}", planner)), which) for s in seconds]
-            for main in mains]
-    name = "F1" if which == "f1" else "clustering score"
-    return f"## {planner.upper()} {name}\n\n" + _markdown(["main \\ secondary", *seconds], body)
+        raise ValueError(f"{rq}: no summary rows to render (no finished cell)")
+    return render_tables(rq, columns_by_planner(summary))

@@ -13,6 +13,11 @@ optional files make the plots that need them skip that seed)::
         test_factors.npy         optional (N, 5) their factors, FACTOR_NAMES order
 
 ``<cell>`` may itself be a nested path (``mass/L/6``).
+
+:func:`read_results_folder` reads a whole folder for ``cc-drake report``: its
+``config.yaml``, its rows (``results.json``, or every ``test_scores.json`` when
+there is none; the legacy keys ``c, s, r`` read as ``f1, silhouette, reward``),
+the cells' scenarios and the ``plots/**/*.png`` files.
 """
 
 from __future__ import annotations
@@ -24,6 +29,7 @@ import math
 import os
 import re
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -205,3 +211,106 @@ def group_descriptions(scenario) -> tuple[str, str]:
                 parts.append(f"{name.replace('_', ' ')} in [{low:.3g}, {high:.3g}]{unit}")
         descriptions.append(", ".join(parts) if parts else f"group {label}")
     return descriptions[0], descriptions[1]
+
+
+@dataclasses.dataclass(frozen=True)
+class ResultsFolder:
+    """A results folder of ``cc-drake experiment``, read for a report.
+
+    Attributes:
+        path: the folder.
+        config: its ``config.yaml`` (rq, planner, profile, seed, seeds, search, ppo, ...).
+        rows: one dict per finished cell x seed, keys of ``RESULT_COLUMNS``
+            (``degenerate`` and ``n_failed`` only where the folder records them).
+        scenarios: cell name -> its scenario (from ``scenario.yaml``).
+    """
+
+    path: Path
+    config: dict[str, Any]
+    rows: list[dict[str, Any]]
+    scenarios: dict[str, Any]
+
+    @property
+    def rq(self) -> str:
+        return str(self.config["rq"])
+
+    @property
+    def planner(self) -> str:
+        return str(self.config["planner"])
+
+    def summary(self) -> list[dict[str, Any]]:
+        """Per cell: mean ± std over seeds, the paper's values, counts, ranges."""
+        from cc_drake.experiment.results import summarize
+
+        return summarize(self.rows, scenarios=self.scenarios)
+
+    def plots(self) -> list[Path]:
+        """Every ``plots/**/*.png``, sorted."""
+        return sorted((self.path / "plots").glob("**/*.png"))
+
+
+def _read_config(path: Path) -> dict[str, Any]:
+    import yaml
+
+    config_path = path / "config.yaml"
+    if not config_path.is_file():
+        raise ValueError(
+            f"{path}: not a results folder of 'cc-drake experiment' (no config.yaml)"
+        )
+    try:
+        config = yaml.safe_load(config_path.read_text(encoding="utf-8"))
+    except yaml.YAMLError as error:
+        raise ValueError(f"{config_path} is corrupt: {error}") from None
+    if not isinstance(config, dict) or not {"rq", "planner"} <= set(config):
+        raise ValueError(f"{config_path} is not an experiment config (no rq and planner)")
+    return config
+
+
+def _read_rows(path: Path) -> tuple[list[Any], Path]:
+    """The raw rows and the file(s) they came from (results.json, else the cells)."""
+    from cc_drake.experiment.files import read_json
+
+    results = path / "results.json"
+    if results.is_file():
+        rows = read_json(results, what="results")
+        if not isinstance(rows, list):
+            raise ValueError(f"{results} is corrupt: not a list of rows")
+        return rows, results
+    files = sorted((path / "cells").glob("**/seed_*/test_scores.json"))
+    return [read_json(file, what="test scores") for file in files], path / "cells"
+
+
+def read_results_folder(path: str | os.PathLike) -> ResultsFolder:
+    """Read a results folder (see :class:`ResultsFolder`); it needs no table.md.
+
+    Raises:
+        FileNotFoundError: ``path`` is not a folder.
+        ValueError: not a results folder (no config.yaml), a corrupt file, a row
+            without the results keys, or no finished cell x seed; the message names
+            the path.
+    """
+    from cc_drake.experiment.results import (
+        REQUIRED_KEYS,
+        RESULT_COLUMNS,
+        attach_seed_details,
+        cell_scenarios,
+        normalise_row,
+    )
+
+    path = Path(path)
+    if not path.is_dir():
+        raise FileNotFoundError(f"{path}: no such folder")
+    config = _read_config(path)
+    raw, source = _read_rows(path)
+    if not raw:
+        raise ValueError(f"{path}: no finished cell x seed yet ({source} holds no rows)")
+    rows = []
+    for index, row in enumerate(raw):
+        row = normalise_row(row, source=f"row {index} of {source}")
+        missing = [key for key in REQUIRED_KEYS if key not in row]
+        if missing:
+            raise ValueError(f"row {index} of {source} lacks {', '.join(missing)}")
+        rows.append({key: row[key] for key in RESULT_COLUMNS if key in row})
+    rows = attach_seed_details(path, rows)
+    return ResultsFolder(path=path, config=config, rows=rows,
+                         scenarios=cell_scenarios(path, [row["cell"] for row in rows]))

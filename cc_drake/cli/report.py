@@ -1,0 +1,177 @@
+"""``cc-drake report``: every table of the paper, from results folders, on one page.
+
+Example::
+
+    cc-drake report results/rq1_cem results/rq1_ppo results/rq2_cem --out report.md
+
+One section per research question found (RQ1 ... RQ5): a line per folder with its
+config (planner, profile, seeds, budget, objects), the paper's tables regenerated from
+the folders' results (``results.json``, or the cells' ``test_scores.json``; never
+``table.md``), the CEM and PPO folders of the question side by side as column groups,
+and links to the folders' ``plots/**/*.png`` relative to the page's folder. Folders are
+never pooled: a planner given in two folders of one question gets two column groups,
+labelled by folder.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+DESCRIPTION = (
+    "Assemble the tables and plots of results folders written by 'cc-drake experiment' "
+    "into one Markdown page: one section per research question, CEM and PPO side by side, "
+    "the paper's value beside ours, each folder's config in one line, and links to its "
+    "plots. The tables are regenerated from results.json / the cells."
+)
+PLANNER_ORDER = ("cem", "ppo")
+
+
+def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    """Register the ``report`` subcommand; its ``func`` is :func:`run`."""
+    parser = subparsers.add_parser(
+        "report", help="one Markdown page with the paper's tables from results folders",
+        description=DESCRIPTION,
+    )
+    parser.add_argument("folders", nargs="*", type=Path, metavar="DIR",
+                        help="results folders of 'cc-drake experiment' (any rq, planner)")
+    parser.add_argument("--out", type=Path, required=True, metavar="FILE.md",
+                        help="the Markdown page to write (its folder is created)")
+    parser.set_defaults(func=run)
+    return parser
+
+
+def run(args: argparse.Namespace) -> int:
+    """Read the folders, write the page. Returns the exit code."""
+    from cc_drake.experiment.files import write_text_atomic
+
+    if not args.folders:
+        raise ValueError("no results folder given: cc-drake report DIR [DIR ...] --out FILE.md")
+    out = Path(args.out)
+    page = report_markdown(args.folders, out_dir=out.parent)
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        write_text_atomic(out, page)
+    except OSError as error:
+        raise PermissionError(f"{out}: can not be written: {error}") from None
+    print(f"report: {out}", file=sys.stderr)
+    return 0
+
+
+def report_markdown(folders: Sequence[str | os.PathLike], *, out_dir: str | os.PathLike) -> str:
+    """The report page for ``folders``, plot links relative to ``out_dir``.
+
+    Raises:
+        ValueError, FileNotFoundError: no folder, a folder given twice, or a folder that
+            is not a results folder (the message names it).
+    """
+    from cc_drake.viz.results import read_results_folder
+
+    if not folders:
+        raise ValueError("no results folder given")
+    read = []
+    for folder in folders:
+        result = read_results_folder(folder)
+        if any(Path(other.path).resolve() == Path(folder).resolve() for other in read):
+            raise ValueError(f"{folder}: given twice")
+        read.append(result)
+    by_rq: dict[str, list[Any]] = {}
+    for result in read:
+        by_rq.setdefault(result.rq, []).append(result)
+    sections = [_section(rq, by_rq[rq], Path(out_dir)) for rq in sorted(by_rq)]
+    return (
+        "# Causal Curiosity on Drake: results\n\n"
+        f"{len(read)} results folder(s); every table regenerated from their results by "
+        "`cc-drake report`, the paper's value beside ours.\n\n" + "\n".join(sections)
+    )
+
+
+def _ordered(results: Sequence[Any]) -> list[Any]:
+    def key(result) -> int:
+        planner = result.planner
+        return PLANNER_ORDER.index(planner) if planner in PLANNER_ORDER else len(PLANNER_ORDER)
+
+    return sorted(results, key=key)  # stable: the given order within a planner
+
+
+def _names(results: Sequence[Any]) -> dict[int, str]:
+    """A short name per folder: its own name, or its path when two names clash."""
+    names = [Path(result.path).name for result in results]
+    return {index: name if names.count(name) == 1 else str(results[index].path)
+            for index, name in enumerate(names)}
+
+
+def _section(rq: str, results: Sequence[Any], out_dir: Path) -> str:
+    from cc_drake.experiment.tables import columns_by_planner, render_tables
+
+    results = _ordered(results)
+    names = _names(results)
+    planners = [result.planner for result in results]
+    columns = []
+    for index, result in enumerate(results):
+        suffix = f" ({names[index]})" if planners.count(result.planner) > 1 else ""
+        columns += columns_by_planner(result.summary(), suffix=suffix)
+    tables = render_tables(rq, columns)
+    demoted = "\n".join("#" + line if line.startswith("#") else line
+                        for line in tables.splitlines())
+    title, _, body = demoted.partition("\n")
+    folders = "".join(f"- {config_line(result, names[i])}\n" for i, result in enumerate(results))
+    plots = "".join(_plot_lines(result, names[i], out_dir) for i, result in enumerate(results))
+    return (f"{title}\n\nFolders:\n\n{folders}{body.rstrip()}\n\n"
+            + (f"### Plots\n\n{plots}" if plots else ""))
+
+
+def _budget(config: dict[str, Any]) -> str:
+    if config.get("planner") == "ppo":
+        ppo = config.get("ppo") or {}
+        return f"{ppo.get('n_iterations', '?')} PPO iterations"
+    cem = config.get("cem") or config.get("search") or {}
+    return f"{cem.get('n_plans', '?')} plans × {cem.get('n_iterations', '?')} iterations"
+
+
+def _objects(config: dict[str, Any]) -> str:
+    objects = config.get("objects") or {}
+    counts = [
+        f"{name} " + "+".join(str(n) for n in objects[name])
+        for name in ("fit", "eval", "test") if isinstance(objects.get(name), list)
+    ]
+    return ", ".join(counts) if counts else "?"
+
+
+def config_line(result: Any, name: str) -> str:
+    """One line: the folder, planner, profile, seeds, budget, objects, selection."""
+    config = result.config
+    seed, seeds = config.get("seed", 0), config.get("seeds", "?")
+    seed_text = (f"seeds {seed}..{seed + seeds - 1} ({seeds})" if isinstance(seeds, int)
+                 and isinstance(seed, int) else f"seeds {seeds}")
+    parts = [f"`{name}`: {str(config['planner']).upper()}",
+             f"profile {config.get('profile', '?')}", seed_text, f"budget {_budget(config)}",
+             f"objects {_objects(config)}"]
+    time_step = ((config.get("scene") or {}).get("plant") or {}).get("time_step")
+    if isinstance(time_step, int | float):
+        parts.append(f"time step {1000 * time_step:g} ms")
+    parts += [f"{key} {config[key]}" for key in ("factor", "levels", "chains")
+              if config.get(key) is not None]
+    cells = {row["cell"] for row in result.rows}
+    parts.append(f"{len(result.rows)} finished cell × seed in {len(cells)} cells")
+    return ", ".join(parts)
+
+
+def _plot_lines(result: Any, name: str, out_dir: Path) -> str:
+    """Per plot folder (a cell) one line of links, relative to ``out_dir``."""
+    by_folder: dict[str, list[Path]] = {}
+    plots_dir = Path(result.path) / "plots"
+    for path in result.plots():
+        by_folder.setdefault(path.parent.relative_to(plots_dir).as_posix(), []).append(path)
+    lines = []
+    for folder, paths in by_folder.items():
+        links = " · ".join(
+            f"[{path.stem}]({Path(os.path.relpath(path.resolve(), out_dir.resolve())).as_posix()})"
+            for path in paths)
+        where = "" if folder == "." else f" {folder}"
+        lines.append(f"- `{name}`{where}: {links}\n")
+    return "".join(lines)
