@@ -12,8 +12,8 @@ import time
 
 import numpy as np
 
+from cc_drake.episode import NUM_FRAMES
 from cc_drake.factors import Factors
-from cc_drake.systems.plan_source import NUM_FRAMES
 
 EPISODE_TARGET_MS = 50.0
 """One 198-frame episode, reset included, on one core (issue 2)."""

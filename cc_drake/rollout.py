@@ -45,9 +45,9 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
+from cc_drake.episode import ACTION_DIM, CUBE_POSITION, HORIZON, NUM_FRAMES, validate_plan
 from cc_drake.factors import Factors
 from cc_drake.rollout_workers import LocalWorker, ProcessWorker, WorkerDied
-from cc_drake.systems.plan_source import ACTION_DIM, HORIZON, NUM_FRAMES, validate_plan
 
 BACKENDS = ("serial", "threads", "processes", "ray")
 MAX_DEATHS_IN_A_ROW = 3
@@ -314,7 +314,7 @@ def _Collect(episodes: list) -> RolloutResult:
     cube = np.stack([episode.cube_states for episode in episodes])
     robot = np.stack([episode.robot_states for episode in episodes])
     failures = tuple(episode.failure for episode in episodes)
-    trajectories = cube[:, :, 4:7].copy()
+    trajectories = cube[:, :, CUBE_POSITION].copy()
     for index, reason in enumerate(failures):
         if reason is not None:
             trajectories[index] = np.nan

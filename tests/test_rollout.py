@@ -13,6 +13,7 @@ import pytest
 import cc_drake.scene
 from cc_drake import Factors, simulate
 from cc_drake.distributed import RaySession, check_address, import_ray
+from cc_drake.episode import CUBE_POSITION
 from cc_drake.rollout import MAX_DEATHS_IN_A_ROW, RolloutEngine, RolloutWorkerError
 from cc_drake.rollout_workers import LocalWorker, WorkerDied
 
@@ -44,7 +45,7 @@ def test_shapes(serial_results):
     assert result.cube_states.shape == (4, 198, 13)
     assert result.robot_states.shape == (4, 198, 18)
     assert result.failures == (None,) * 4
-    np.testing.assert_array_equal(result.trajectories, result.cube_states[:, :, 4:7])
+    np.testing.assert_array_equal(result.trajectories, result.cube_states[:, :, CUBE_POSITION])
 
 
 @pytest.mark.parametrize(("backend", "workers"), [("threads", 2), ("threads", 3), ("processes", 2)])

@@ -46,7 +46,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
                        help="decisions from root to leaf: 2**depth leaf intervals")
     build.add_argument("--profile", default="quick",
                        help="CEM budget per node: quick (4 plans x 4 iterations, 5 objects "
-                       "per half), default (5 x 10, 10) or paper (5 x 100, 10)")
+                       "per half), default (5 x 10, 10) or paper (5 x 100, 5)")
     build.add_argument("--iterations", type=int, default=None, help="override CEM iterations")
     build.add_argument("--plans", type=int, default=None, help="override CEM plans/iteration")
     build.add_argument("--objects", type=int, default=None,

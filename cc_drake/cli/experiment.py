@@ -22,7 +22,8 @@ DESCRIPTION = (
     "For each cell (scenario) of a research question and each seed: draw the fit, eval "
     "and test objects, search a plan with the planner (reward R = C + 0.1 S on the eval "
     "set), then score the best plan on the test set. Writes the results folder: "
-    "config.yaml, versions.json, cells/<cell>/seed_<k>/..., results.json/.csv, "
+    "config.yaml (the whole config, Drake's typed YAML: --config reads the same format), "
+    "versions.json, cells/<cell>/seed_<k>/..., results.json/.csv, "
     "summary.csv and table.md (the paper's table layout with its values beside ours). "
     "Rerun the same command to resume."
 )
@@ -34,10 +35,23 @@ def add_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--factor", default=None,
                         help="run only this factor's cells (rq1-rq4; the main factor for rq4): "
                         "mass, size, lateral_friction, spinning_friction, gravity")
+    parser.add_argument("--level", type=int, action="append", default=None, dest="levels",
+                        help="rq2/rq3: run only this level (repeat for several; 0 is the "
+                        "full-range F cell; default: all the paper ran, rq2 0-6, rq3 0-4)")
+    parser.add_argument("--chain", action="append", default=None, dest="chains",
+                        choices=("L", "R"),
+                        help="rq2: run only this granularity chain (repeat for both; default both)")
     parser.add_argument("--profile", default="default",
-                        help="quick (4 plans x 4 iterations, 5+5 objects, 1 seed), default "
-                        "(5 x 20, 10+10, 3 seeds) or paper (5 x 100, 10+10, 5 seeds)")
-    parser.add_argument("--seed", type=int, default=0, help="first seed (default 0)")
+                        help="quick (CEM 4 plans x 4 iterations, 5+5 objects, 1 seed), default "
+                        "(5 x 10, 10+10, 3 seeds) or paper (the paper's CEM: 5 x 100 with "
+                        "uniform bounds refit, 5+5 fit and 5+5 eval objects, its scorer, 5 "
+                        "seeds); docs/experiments.md")
+    parser.add_argument("--config", type=Path, default=None, dest="config_file",
+                        metavar="FILE.yaml",
+                        help="an experiment config (any subset of config.yaml's keys: scene, "
+                        "cem, ppo, objects, scorer, ...) laid over the profile; the options "
+                        "below win over it")
+    parser.add_argument("--seed", type=int, default=None, help="first seed (default 0)")
     parser.add_argument("--seeds", type=int, default=None,
                         help="number of seeds: seed, seed+1, ... (default: the profile's)")
     parser.add_argument("--iterations", type=int, default=None,
@@ -86,9 +100,9 @@ def run(args: argparse.Namespace) -> int:
     from cc_drake.experiment import resolve_config, run_experiment
 
     config = resolve_config(
-        rq=args.rq, planner=args.planner, profile=args.profile, factor=args.factor,
-        seed=args.seed, seeds=args.seeds, n_iterations=args.iterations, n_plans=args.plans,
-        objects=args.objects,
+        rq=args.rq, planner=args.planner, profile=args.profile, config_file=args.config_file,
+        factor=args.factor, levels=args.levels, chains=args.chains, seed=args.seed,
+        seeds=args.seeds, n_iterations=args.iterations, n_plans=args.plans, objects=args.objects,
     )
     out = args.out
     if out is None:
@@ -103,10 +117,24 @@ def run(args: argparse.Namespace) -> int:
         print(f"\ninterrupted: every finished iteration is saved in {out}; rerun the same "
               "command to resume", file=sys.stderr)
         return 130
+    _write_plots(report.out, quiet=args.quiet)
     if not args.quiet:
         print(report.table)
         print(f"results: {report.out}", file=sys.stderr)
     return 0
+
+
+def _write_plots(out: Path, *, quiet: bool) -> None:
+    """The result plots of every cell into ``out/plots/<cell>/`` (matplotlib, Graphviz)."""
+    import warnings
+
+    from cc_drake.viz.plots import write_result_plots
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore" if quiet else "default")
+        paths = write_result_plots(out)
+    if not quiet:
+        print(f"plots: {len(paths)} files in {out / 'plots'}", file=sys.stderr)
 
 
 def script_main(rq: str, argv: list[str] | None = None) -> int:

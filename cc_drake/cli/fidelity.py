@@ -41,8 +41,12 @@ def add_parser(subparsers) -> None:
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--plot-plans", type=int, default=3,
                         help="plans per factor set in the plots (0: no plots)")
+    parser.add_argument("--config", type=Path, default=None, dest="config_file",
+                        metavar="FILE.yaml",
+                        help="run the scene of this experiment config (its scene: section, "
+                        "e.g. a results folder's config.yaml; default: the default scene)")
     parser.add_argument("--link-drag", choices=("exact", "joint", "none"), default=None,
-                        help="Bullet's link damping model (default: the scene's default)")
+                        help="Bullet's link damping model (default: the scene's)")
     parser.set_defaults(func=run)
 
 
@@ -56,10 +60,15 @@ def run(args: argparse.Namespace) -> int:
     if sets is not None or plans is not None:
         recording = recording.select(sets=sets, plans=plans)
     config = None
+    if args.config_file is not None:
+        from cc_drake.experiment.config import load_config
+
+        config = load_config(args.config_file).scene
     if args.link_drag is not None:
         from cc_drake.scene import SceneConfig
 
-        config = SceneConfig(link_drag=args.link_drag)
+        config = config if config is not None else SceneConfig()
+        config.link_drag = args.link_drag
     workers = 1 if args.backend == "serial" else args.workers
     report = run_fidelity(recording=recording, out=args.out, config=config,
                           backend=args.backend, workers=workers, plot_plans=args.plot_plans)

@@ -72,6 +72,7 @@ def run(args: argparse.Namespace) -> int:
     slow_motion = DEFAULT_SLOW_MOTION if args.slow_motion is None else args.slow_motion
     path = write_replay(
         args.result_dir,
+        scene_config=_scene_of(args.result_dir),
         out=out,
         cell=args.cell,
         seed=args.seed,
@@ -80,3 +81,20 @@ def run(args: argparse.Namespace) -> int:
     )
     print(path)
     return 0
+
+
+def _scene_of(result_dir: Path):
+    """The scene config the run used (its config.yaml), so that the replay simulates the
+    same scene; the default scene, with a note, for a folder of an older version."""
+    import sys
+
+    from cc_drake.experiment.config import load_config
+
+    saved = result_dir / "config.yaml"
+    if not saved.is_file():
+        raise ValueError(f"{result_dir} is not a results folder: it has no config.yaml")
+    try:
+        return load_config(saved).scene
+    except ValueError as error:
+        print(f"note: {error}; replaying with the default scene", file=sys.stderr)
+        return None

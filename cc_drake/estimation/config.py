@@ -2,10 +2,10 @@
 
 A :class:`TreeConfig` is plain data written to ``DIR/config.yaml`` and compared with
 the config of a resumed build (everything in it can change the tree). The CEM budget
-and the scorer are the experiment layer's own :class:`SearchSettings` and
-:class:`ScorerSettings`; profiles are the experiment profiles' plans, iterations and
-objects (:data:`cc_drake.experiment.PROFILES`), so ``--profile quick`` means the same
-search in both commands.
+and the scorer are the library's own :class:`cc_drake.planners.CEMConfig` (its seed is
+derived per node) and :class:`cc_drake.scoring.ScorerConfig`; profiles are the experiment
+profiles' plans, iterations and objects (:func:`cc_drake.experiment.profile_config`), so
+``--profile quick`` means the same search in both commands.
 
 Nuisance factors: ``nuisance`` maps other factors to a ``[low, high]`` range they are
 drawn from, uniformly and independently for every object (empty: they stay at their
@@ -13,9 +13,8 @@ defaults). :func:`default_nuisance` is RQ4's choice: every other factor over its
 range, except the (mass, gravity) pair that RQ4 leaves out.
 
 The YAML is written with ``yaml.safe_dump`` of :meth:`TreeConfig.to_dict`, as the
-experiment runner writes its config: Drake's ``yaml_dump_typed`` can not read the
-shared settings classes (declared with postponed annotations). The node scenarios,
-which are the scenario layer's own dataclasses, are written with Drake's typed YAML.
+node scenarios, which are the scenario layer's own dataclasses, are written with Drake's
+typed YAML.
 """
 
 from __future__ import annotations
@@ -26,8 +25,10 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from cc_drake.experiment.config import PROFILES, ScorerSettings, SearchSettings
+from cc_drake.experiment.config import PROFILES, profile_config
 from cc_drake.factors import FACTOR_NAMES, FACTOR_RANGES, FACTOR_UNITS
+from cc_drake.planners.cem_config import CEMConfig
+from cc_drake.scoring.config import ScorerConfig
 
 __all__ = ["MAX_DEPTH", "TreeConfig", "check_value", "default_nuisance", "resolve_tree_config"]
 
@@ -126,8 +127,8 @@ class TreeConfig:
     references: int = 10
     seed: int = 0
     assignment: str = "nearest"
-    search: SearchSettings = field(default_factory=SearchSettings)
-    scorer: ScorerSettings = field(default_factory=ScorerSettings)
+    search: CEMConfig = field(default_factory=CEMConfig)
+    scorer: ScorerConfig = field(default_factory=ScorerConfig)
 
     def __post_init__(self) -> None:
         _check_factor(self.factor)
@@ -157,11 +158,8 @@ class TreeConfig:
             _fail(f"references {self.references!r} is invalid: must be an integer >= 0")
         if not (_is_int(self.seed) and self.seed >= 0):
             _fail(f"seed {self.seed!r} is invalid: must be an integer >= 0")
-        from cc_drake.planners import CEMConfig
-        from cc_drake.scoring import Scorer
-
-        CEMConfig(**dataclasses.asdict(self.search))
-        Scorer(**dataclasses.asdict(self.scorer))
+        self.search.validate()
+        self.scorer.validate()
 
     @property
     def n_nodes(self) -> int:
@@ -178,8 +176,8 @@ class TreeConfig:
     def from_dict(cls, data: Mapping[str, Any]) -> TreeConfig:
         data = dict(data)
         try:
-            data["search"] = SearchSettings(**data.get("search", {}))
-            data["scorer"] = ScorerSettings(**data.get("scorer", {}))
+            data["search"] = CEMConfig(**data.get("search", {}))
+            data["scorer"] = ScorerConfig(**data.get("scorer", {}))
             data["interval"] = tuple(data["interval"])
             return cls(**data)
         except (TypeError, KeyError) as error:
@@ -209,20 +207,20 @@ def resolve_tree_config(
     if profile not in PROFILES:
         _fail(f"profile {profile!r} is unknown; choose one of {', '.join(PROFILES)}")
     _check_factor(factor)
-    base = PROFILES[profile]
+    base = profile_config(profile)
     for name, value in (("iterations", n_iterations), ("plans", n_plans), ("objects", objects)):
         if value is not None and not (_is_int(value) and value >= 1):
             _fail(f"{name} {value!r} is invalid: must be an integer >= 1")
     if nuisance is True:
         nuisance = default_nuisance(factor)
-    search = SearchSettings(
-        n_plans=base["n_plans"] if n_plans is None else n_plans,
-        n_iterations=base["n_iterations"] if n_iterations is None else n_iterations,
+    search = CEMConfig(
+        n_plans=base.cem.n_plans if n_plans is None else n_plans,
+        n_iterations=base.cem.n_iterations if n_iterations is None else n_iterations,
     )
     return TreeConfig(
         factor=factor, depth=depth, profile=profile, seed=seed, gap=gap, search=search,
         assignment=assignment,
         interval=FACTOR_RANGES[factor] if interval is None else interval,
         nuisance=dict(nuisance or {}),
-        objects=base["objects"] if objects is None else objects, references=references,
+        objects=base.objects.fit[0] if objects is None else objects, references=references,
     )

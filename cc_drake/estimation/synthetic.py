@@ -22,11 +22,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cc_drake.episode import NUM_FRAMES
 from cc_drake.factors import FACTOR_RANGES
 
 __all__ = ["SyntheticEngines", "SyntheticResult"]
-
-NUM_FRAMES = 198
 
 
 @dataclass(frozen=True)

@@ -1,26 +1,26 @@
 """Experiments: the paper's research questions RQ1-RQ5 run end to end (SPEC §6, §7, §10).
 
-- :class:`ExperimentConfig`, :func:`resolve_config`, :data:`PROFILES`: what to run.
+- :class:`ExperimentConfig` (typed YAML), :func:`profile_config`, :func:`resolve_config`,
+  :func:`load_config`: what to run.
 - :func:`run_experiment`: cells x seeds -> search -> test scores -> the results folder.
 - :class:`PlanObjective`: plans -> rollouts on fit + eval objects -> rewards.
 - :class:`Planner`, :class:`SearchProblem`, :class:`SearchOutcome`,
   :class:`IterationRow`: the interface a planner implements to plug in
-  (:class:`CEMPlanner`; PPO through ``cc_drake.planners.ppo.experiment_planner``).
+  (:class:`CEMPlanner`, ``PPOExperimentPlanner``; :func:`make_planner` picks one).
 
 See ``docs/experiments.md``.
 """
 
+from cc_drake.experiment.adapters import make_planner
 from cc_drake.experiment.cem_planner import CEMPlanner
 from cc_drake.experiment.checkpoint import CheckpointStore
 from cc_drake.experiment.config import (
     PLANNERS,
     PROFILES,
     ExperimentConfig,
-    ObjectSettings,
-    PPOSettings,
-    ScorerSettings,
-    SearchSettings,
     derived_seeds,
+    load_config,
+    profile_config,
     resolve_config,
 )
 from cc_drake.experiment.objective import PlanObjective
@@ -30,7 +30,6 @@ from cc_drake.experiment.protocol import (
     Planner,
     SearchOutcome,
     SearchProblem,
-    make_planner,
 )
 from cc_drake.experiment.runner import ExperimentReport, WorkItem, run_experiment
 
@@ -43,17 +42,15 @@ __all__ = [
     "ExperimentConfig",
     "ExperimentReport",
     "IterationRow",
-    "ObjectSettings",
-    "PPOSettings",
     "PlanObjective",
     "Planner",
-    "ScorerSettings",
     "SearchOutcome",
     "SearchProblem",
-    "SearchSettings",
     "WorkItem",
     "derived_seeds",
+    "load_config",
     "make_planner",
+    "profile_config",
     "resolve_config",
     "run_experiment",
 ]

@@ -1,7 +1,7 @@
 """CEM (:mod:`cc_drake.planners.cem`) as a planner of the experiment runner.
 
 Each iteration: ask a batch of plans, evaluate it with the problem's objective (one
-engine call on fit + eval objects), tell CEM the rewards and the info (c, s, n_failed),
+engine call on fit + eval objects), tell CEM the rewards and the info (f1, silhouette, n_failed),
 then checkpoint ``CEM.state_dict()`` and the iteration's row. The CEM state holds its
 generator state and the distribution, so a resumed search draws the same plans as an
 uninterrupted one and ends with a bitwise-identical best plan.
@@ -26,19 +26,19 @@ __all__ = ["CEMPlanner"]
 class CEMPlanner:
     """The runner's CEM: ``search(problem, *, checkpoint, callback)``.
 
-    settings: :class:`cc_drake.experiment.config.SearchSettings`; the seed comes from
-    the problem (derived per cell and seed).
+    config: :class:`cc_drake.planners.CEMConfig`; its seed is replaced by the problem's
+    (derived per cell and seed).
     """
 
     name = "cem"
 
-    def __init__(self, settings):
-        self.settings = settings
-        self.n_iterations = int(settings.n_iterations)
+    def __init__(self, config: CEMConfig):
+        self.base_config = config
+        self.n_iterations = int(config.n_iterations)
 
     def config(self, seed: int) -> CEMConfig:
         """The CEMConfig of one cell and seed."""
-        return CEMConfig(**dataclasses.asdict(self.settings), seed=int(seed))
+        return dataclasses.replace(self.base_config, seed=int(seed))
 
     def _restore(self, state: Mapping[str, Any] | None, seed: int) -> CEM:
         config = self.config(seed)

@@ -1,58 +1,75 @@
 """The settings of one experiment run, its profiles and its seeds (SPEC §6, §7, §10).
 
-An :class:`ExperimentConfig` is plain data: what to run (research question, factor,
-planner), the search budget, the object counts, the scorer and the seeds. It is written
-to ``DIR/config.yaml`` and compared with the config of a resumed run: everything in it
-can change a result. How the run is executed (backend, workers, progress bar) can not
-(the rollout engine's trajectories are bitwise identical for every backend and worker
-count), so it is not part of the config.
+An :class:`ExperimentConfig` is plain data, made of the library's own config types: what
+to run (research question, factor, levels, chains, planner, seeds), the scene
+(:class:`cc_drake.scene.SceneConfig`: time step, contact model, spinning friction), the
+planners (:class:`cc_drake.planners.CEMConfig`, ``PPOConfig``), the object counts
+(:class:`cc_drake.scenarios.ObjectCounts`) and the scorer
+(:class:`cc_drake.scoring.ScorerConfig`). It is written to ``DIR/config.yaml`` with
+Drake's typed YAML and compared with the config of a resumed run: everything in it can
+change a result. How the run is executed (backend, workers, progress bar) can not (the
+rollout engine's trajectories are bitwise identical for every backend and worker count),
+so it is not part of the config.
 
-Profiles (:data:`PROFILES`), the object counts per set being group 0 + group 1:
+Profiles (:func:`profile_config`), the object counts per set being group 0 + group 1:
 
-=========  =====================  =======  ==============  =====  ===========
-profile    CEM plans x iterations  elites  objects per set  seeds  PPO episodes
-=========  =====================  =======  ==============  =====  ===========
-quick      4 x 4                  2        5 + 5            1      16
-default    5 x 10                 2        10 + 10          3      50
-paper      5 x 100 (SPEC §7)      2        10 + 10          5      500
-=========  =====================  =======  ==============  =====  ===========
+=========  ============================  ===========  ==========  =====  =======================
+profile    CEM plans x iterations        fit / eval   test        seeds  scorer
+=========  ============================  ===========  ==========  =====  =======================
+quick      4 x 4, Gaussian               5+5 / 5+5    5+5         1      k-medoids, γ 1e-2 m²
+default    5 x 10, Gaussian              10+10        10+10       3      k-medoids, γ 1e-2 m²
+paper      5 x 100, uniform bounds refit 5+5 / 5+5    10+10       5      tslearn k-means, γ 0.5
+=========  ============================  ===========  ==========  =====  =======================
 
-PPO's budget is matched to CEM's: one PPO iteration is one batch episode on all objects,
-so PPO gets ``n_plans * n_iterations`` iterations (the paper: 500 = 5 x 100).
+The ``paper`` profile is the paper's CEM: 5 plans x 100 iterations with elite ratio 0.4
+(2 elites), the original's uniform-bounds refit, 20 environments per plan (here 5 + 5
+fit and 5 + 5 eval objects) and the original's scorer (``ScorerConfig.original()``).
+The paper reports 100 replications per cell; ``paper`` runs 5 seeds (one seed of one
+cell costs about as much as a whole ``default`` cell of 3 seeds x 10 ...: see
+docs/experiments.md). PPO's budget follows CEM's: one PPO iteration is one batch
+episode on all objects, so PPO gets ``n_plans * n_iterations`` iterations.
+
+This module deliberately does not use ``from __future__ import annotations``: Drake's
+``yaml_load_typed`` reads the field types from the class.
 
 Seeds: experiment seed ``k`` of cell ``c`` (e.g. "rq1/mass") draws its objects and seeds
 its planner from two independent streams, ``SeedSequence(k, spawn_key=(crc32(c), i))``
 for i = 0 (objects) and 1 (planner); see :func:`derived_seeds`. The objects do not
-depend on the planner, so CEM and PPO of the same seed see the same cubes.
+depend on the planner, so CEM and PPO of the same seed see the same cubes. The ``seed``
+fields of ``cem`` and ``ppo`` are replaced by the derived planner seed of each cell.
 """
 
-from __future__ import annotations
-
+import copy
 import dataclasses
 import math
+import os
 import zlib
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
-from typing import Any
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any, Optional, Union, get_args, get_origin
 
 import numpy as np
 
-from cc_drake.scoring import DEFAULT_GAMMA, DEFAULT_RESOLUTION
+from cc_drake.planners.cem_config import CEMConfig
+from cc_drake.planners.ppo_config import PPO_PRESETS, PPOConfig
+from cc_drake.scenarios.model import ObjectCounts
+from cc_drake.scene.config import SceneConfig
+from cc_drake.scoring.config import ScorerConfig
 
 __all__ = [
     "PLANNERS",
     "PROFILES",
     "ExperimentConfig",
-    "ObjectSettings",
-    "PPOSettings",
-    "ScorerSettings",
-    "SearchSettings",
     "derived_seeds",
+    "load_config",
+    "ppo_for_budget",
+    "profile_config",
     "resolve_config",
 ]
 
 PLANNERS: tuple[str, ...] = ("cem", "ppo")
 RESEARCH_QUESTIONS: tuple[str, ...] = ("rq1", "rq2", "rq3", "rq4", "rq5")
+PROFILES: tuple[str, ...] = ("quick", "default", "paper")
 
 
 def _is_int(value: Any) -> bool:
@@ -64,79 +81,50 @@ def _require(condition: bool, message: str) -> None:
         raise ValueError(message)
 
 
-@dataclass(frozen=True)
-class SearchSettings:
-    """CEM's settings without its seed (derived per cell and seed); see CEMConfig."""
-
-    n_plans: int = 5
-    n_iterations: int = 100
-    elite_fraction: float = 0.4
-    sampler: str = "gaussian"
-    smoothing: float = 0.7
-    init_std: float = 0.5
-    min_std: float = 0.1
+def _objects(fit: int, eval: int, test: int) -> ObjectCounts:
+    return ObjectCounts(fit=[fit, fit], eval=[eval, eval], test=[test, test])
 
 
-@dataclass(frozen=True)
-class PPOSettings:
-    """PPO's budget: iterations, one batch episode (every object) each."""
-
-    n_iterations: int = 500
-
-
-@dataclass(frozen=True)
-class ObjectSettings:
-    """Objects ``[n0, n1]`` of group 0 and group 1 in each set (SPEC §6)."""
-
-    fit: tuple[int, int] = (10, 10)
-    eval: tuple[int, int] = (10, 10)
-    test: tuple[int, int] = (10, 10)
-
-    def __post_init__(self) -> None:
-        for name in ("fit", "eval", "test"):
-            counts = getattr(self, name)
-            ok = isinstance(counts, Sequence) and len(counts) == 2
-            _require(ok and all(_is_int(n) and n >= 1 for n in counts),
-                     f"objects.{name} = {counts!r} is invalid: must be two integers >= 1")
-            object.__setattr__(self, name, (int(counts[0]), int(counts[1])))
-        _require(sum(self.eval) >= 3 and sum(self.test) >= 3,
-                 "objects: the eval and test sets need at least 3 objects (silhouette)")
-
-
-@dataclass(frozen=True)
-class ScorerSettings:
-    """The arguments of :class:`cc_drake.scoring.Scorer` (γ in m², resolution in m)."""
-
-    gamma: float = DEFAULT_GAMMA
-    clustering: str = "kmedoids"
-    silhouette: str = "divergence"
-    silhouette_weight: float = 0.1
-    downsample: int = 1
-    resolution: float = DEFAULT_RESOLUTION
-
-
-@dataclass(frozen=True)
+@dataclasses.dataclass
 class ExperimentConfig:
     """One experiment: the cells of a research question, each over several seeds.
 
-    rq: "rq1" .. "rq5". factor: run only this factor's cells (the main factor for rq4),
-    or None for all. planner: "cem" or "ppo" (``search`` or ``ppo`` applies). profile:
-    the profile the budget came from (informative). seed, seeds: experiment seeds
-    ``seed, seed + 1, ..., seed + seeds - 1``.
+    Attributes:
+        rq: "rq1" .. "rq5".
+        planner: "cem" or "ppo" (``cem`` or ``ppo`` applies).
+        profile: the profile the config started from (informative).
+        factor: run only this factor's cells (the main factor for rq4), or None for all.
+        levels: rq2/rq3 only: run only these levels (0 is the full-range "F" cell), or
+            None for all the paper ran.
+        chains: rq2 only: run only these chains ("L", "R"), or None for both.
+        seed, seeds: experiment seeds ``seed, seed + 1, ..., seed + seeds - 1``.
+        scene: how every variation of the run is simulated (search, test, replay).
+        cem: CEM's settings; its seed is derived per cell and seed.
+        ppo: PPO's settings; its seed is derived per cell and seed.
+        objects: objects of group 0 and group 1 in the fit, eval and test sets.
+        scorer: how plans are scored.
     """
 
     rq: str = "rq1"
     planner: str = "cem"
     profile: str = "default"
-    factor: str | None = None
+    factor: Optional[str] = None  # noqa: UP045 (Drake's typed YAML reads Optional)
+    levels: Optional[list[int]] = None  # noqa: UP045
+    chains: Optional[list[str]] = None  # noqa: UP045
     seed: int = 0
     seeds: int = 3
-    search: SearchSettings = field(default_factory=SearchSettings)
-    ppo: PPOSettings = field(default_factory=PPOSettings)
-    objects: ObjectSettings = field(default_factory=ObjectSettings)
-    scorer: ScorerSettings = field(default_factory=ScorerSettings)
+    scene: SceneConfig = dataclasses.field(default_factory=SceneConfig)
+    cem: CEMConfig = dataclasses.field(default_factory=CEMConfig)
+    ppo: PPOConfig = dataclasses.field(default_factory=PPOConfig)
+    objects: ObjectCounts = dataclasses.field(default_factory=ObjectCounts)
+    scorer: ScorerConfig = dataclasses.field(default_factory=ScorerConfig)
 
     def __post_init__(self) -> None:
+        self.validate()
+
+    def validate(self) -> None:
+        """ValueError naming the first invalid setting, before any simulation (run it
+        again after changing fields; :func:`load_config` does)."""
         _require(self.rq in RESEARCH_QUESTIONS,
                  f"rq {self.rq!r} is unknown; choose one of {', '.join(RESEARCH_QUESTIONS)}")
         _require(self.planner in PLANNERS,
@@ -147,15 +135,19 @@ class ExperimentConfig:
                  f"seed {self.seed!r} is invalid: must be an integer >= 0")
         _require(_is_int(self.seeds) and self.seeds >= 1,
                  f"seeds {self.seeds!r} is invalid: must be an integer >= 1")
-        _require(_is_int(self.ppo.n_iterations) and self.ppo.n_iterations >= 1,
-                 f"ppo.n_iterations {self.ppo.n_iterations!r} is invalid: must be >= 1")
-        from cc_drake.planners import CEMConfig
-
-        CEMConfig(**dataclasses.asdict(self.search))  # validates the search settings
-        self.make_scorer()  # Scorer validates its settings
-        from cc_drake.scenarios import scenarios_for
-
-        scenarios_for(self.rq, self.factor)  # unknown factor, or a factor for rq5
+        for name in ("scene", "cem", "ppo", "scorer"):
+            try:
+                getattr(self, name).validate()
+            except ValueError as error:
+                raise ValueError(f"{name}: {error}") from None
+        for name in ("fit", "eval", "test"):
+            counts = getattr(self.objects, name)
+            ok = isinstance(counts, list | tuple) and len(counts) == 2
+            _require(ok and all(_is_int(n) and n >= 1 for n in counts),
+                     f"objects.{name} = {counts!r} is invalid: must be two integers >= 1")
+        _require(sum(self.objects.eval) >= 3 and sum(self.objects.test) >= 3,
+                 "objects: the eval and test sets need at least 3 objects (silhouette)")
+        self.scenarios()  # unknown factor, levels or chains
 
     @property
     def experiment_seeds(self) -> list[int]:
@@ -166,40 +158,66 @@ class ExperimentConfig:
         """The cells of this run: the research question's scenarios, paper order."""
         from cc_drake.scenarios import scenarios_for
 
-        return scenarios_for(self.rq, self.factor)
+        return scenarios_for(self.rq, self.factor, levels=self.levels, chains=self.chains)
 
     def make_scorer(self):
         """A fresh :class:`cc_drake.scoring.Scorer` with these settings."""
         from cc_drake.scoring import Scorer
 
-        return Scorer(**dataclasses.asdict(self.scorer))
+        return Scorer.from_config(self.scorer)
+
+    def cem_config(self, seed: int) -> CEMConfig:
+        """CEM's config of one cell and seed."""
+        return dataclasses.replace(self.cem, seed=int(seed))
+
+    def to_yaml(self) -> str:
+        """The config as Drake's typed YAML (``config.yaml``); :func:`load_config` reads it."""
+        from pydrake.common.yaml import yaml_dump_typed
+
+        return yaml_dump_typed(self)
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain data (lists, not tuples) for YAML; :meth:`from_dict` inverts it."""
-        data = dataclasses.asdict(self)
-        data["objects"] = {k: list(v) for k, v in data["objects"].items()}
-        return data
+        """Plain data (the YAML's mapping), for comparing two configs."""
+        import yaml
 
-    @classmethod
-    def from_dict(cls, data: Mapping[str, Any]) -> ExperimentConfig:
-        data = dict(data)
-        parts = {"search": SearchSettings, "ppo": PPOSettings, "objects": ObjectSettings,
-                 "scorer": ScorerSettings}
-        try:
-            for name, schema in parts.items():
-                if name in data:
-                    data[name] = schema(**data[name])
-            return cls(**data)
-        except TypeError as error:
-            raise ValueError(f"experiment config: {error}") from None
+        return yaml.safe_load(self.to_yaml())
 
 
-PROFILES: dict[str, dict[str, Any]] = {
-    "quick": {"n_plans": 4, "n_iterations": 4, "objects": 5, "seeds": 1},
-    "default": {"n_plans": 5, "n_iterations": 10, "objects": 10, "seeds": 3},
-    "paper": {"n_plans": 5, "n_iterations": 100, "objects": 10, "seeds": 5},
-}
-"""Budget of each profile: CEM plans x iterations, objects per group in every set, seeds."""
+def profile_config(profile: str, **fields: Any) -> ExperimentConfig:
+    """The config of a profile (see the module doc), with ``fields`` replacing its own.
+
+    >>> profile_config("paper", rq="rq1").cem.sampler
+    'uniform'
+    """
+    _require(profile in PROFILES,
+             f"profile {profile!r} is unknown; choose one of {', '.join(PROFILES)}")
+    if profile == "quick":
+        base = dict(seeds=1, cem=CEMConfig(n_plans=4, n_iterations=4),
+                    objects=_objects(5, 5, 5))
+    elif profile == "default":
+        base = dict(seeds=3, cem=CEMConfig(n_plans=5, n_iterations=10),
+                    objects=_objects(10, 10, 10))
+    else:
+        base = dict(seeds=5, cem=CEMConfig(n_plans=5, n_iterations=100, elite_fraction=0.4,
+                                           sampler="uniform"),
+                    objects=_objects(5, 5, 10), scorer=ScorerConfig.original())
+    preset = PPO_PRESETS["paper" if profile == "paper" else "default"]
+    base["ppo"] = ppo_for_budget(preset, base["cem"])
+    return ExperimentConfig(profile=profile, **{**base, **fields})
+
+
+def ppo_for_budget(ppo: PPOConfig, cem: CEMConfig) -> PPOConfig:
+    """``ppo`` with CEM's simulation budget: ``n_plans * n_iterations`` batch episodes,
+    updated every ``episodes_per_update`` episodes, or the largest divisor of the budget
+    below it (so that every update sees as many episodes).
+
+    >>> ppo_for_budget(PPO_PRESETS["default"], CEMConfig(n_plans=2, n_iterations=3)).n_iterations
+    6
+    """
+    budget = int(cem.n_plans) * int(cem.n_iterations)
+    per_update = max(d for d in range(1, min(ppo.episodes_per_update, budget) + 1)
+                     if budget % d == 0)
+    return dataclasses.replace(ppo, n_iterations=budget, episodes_per_update=per_update)
 
 
 def resolve_config(
@@ -207,41 +225,136 @@ def resolve_config(
     rq: str,
     planner: str = "cem",
     profile: str = "default",
-    factor: str | None = None,
-    seed: int = 0,
-    seeds: int | None = None,
-    n_iterations: int | None = None,
-    n_plans: int | None = None,
-    objects: int | None = None,
+    config_file: Union[str, os.PathLike, None] = None,  # noqa: UP007
+    factor: Optional[str] = None,  # noqa: UP045
+    levels: Optional[list[int]] = None,  # noqa: UP045
+    chains: Optional[list[str]] = None,  # noqa: UP045
+    seed: Optional[int] = None,  # noqa: UP045
+    seeds: Optional[int] = None,  # noqa: UP045
+    n_iterations: Optional[int] = None,  # noqa: UP045
+    n_plans: Optional[int] = None,  # noqa: UP045
+    objects: Optional[int] = None,  # noqa: UP045
 ) -> ExperimentConfig:
-    """The config of a profile with optional overrides (the command line's options).
+    """The command line's config: a profile, a YAML file laid over it, then the options.
 
+    config_file: an ``ExperimentConfig`` YAML file (any subset of its keys) overlaid on
+    the profile; ``rq`` and ``planner`` from the command line win over the file's.
     objects: objects per group in every set (fit, eval and test get ``objects`` +
     ``objects``). n_iterations / n_plans override CEM's budget; PPO's iterations follow
-    as ``n_plans * n_iterations``. Raises ValueError on any invalid value.
+    as ``n_plans * n_iterations``. Raises ValueError on any invalid value, naming it.
     """
-    if profile not in PROFILES:
-        raise ValueError(f"profile {profile!r} is unknown; choose one of {', '.join(PROFILES)}")
-    base = PROFILES[profile]
     for name, value in (("n_iterations", n_iterations), ("n_plans", n_plans),
                         ("objects", objects), ("seeds", seeds)):
         if value is not None and not (_is_int(value) and value >= 1):
             raise ValueError(f"{name} {value!r} is invalid: must be an integer >= 1")
-    plans = base["n_plans"] if n_plans is None else n_plans
-    iterations = base["n_iterations"] if n_iterations is None else n_iterations
-    count = base["objects"] if objects is None else objects
-    counts = (count, count)
-    return ExperimentConfig(
-        rq=rq,
-        planner=planner,
-        profile=profile,
-        factor=factor,
-        seed=seed,
-        seeds=base["seeds"] if seeds is None else seeds,
-        search=SearchSettings(n_plans=plans, n_iterations=iterations),
-        ppo=PPOSettings(n_iterations=plans * iterations),
-        objects=ObjectSettings(fit=counts, eval=counts, test=counts),
-    )
+    if seed is not None and not (_is_int(seed) and seed >= 0):
+        raise ValueError(f"seed {seed!r} is invalid: must be an integer >= 0")
+    config = profile_config(profile, rq=rq, planner=planner)
+    if config_file is not None:
+        config = load_config(config_file, defaults=config)
+        config.rq, config.planner = rq, planner
+    for name, value in (("factor", factor), ("levels", levels), ("chains", chains),
+                        ("seed", seed), ("seeds", seeds)):
+        if value is not None:
+            setattr(config, name, list(value) if name in ("levels", "chains") else value)
+    if n_plans is not None or n_iterations is not None:
+        config.cem = dataclasses.replace(
+            config.cem,
+            n_plans=config.cem.n_plans if n_plans is None else n_plans,
+            n_iterations=config.cem.n_iterations if n_iterations is None else n_iterations)
+        config.ppo = ppo_for_budget(config.ppo, config.cem)
+    if objects is not None:
+        config.objects = _objects(objects, objects, objects)
+    config.validate()
+    return config
+
+
+def load_config(path: Union[str, os.PathLike],  # noqa: UP007
+                defaults: Optional[ExperimentConfig] = None) -> ExperimentConfig:  # noqa: UP045
+    """An :class:`ExperimentConfig` from a YAML file, laid over ``defaults``.
+
+    Every key is checked before anything is built: an unknown key, a value of the wrong
+    type or an invalid value is a ValueError naming the file and the key
+    (``config.yaml: scene.plant.time_step: expected a number, got 'fast'``).
+    """
+    import yaml
+    from pydrake.common.yaml import yaml_load_typed
+
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as error:
+        raise ValueError(f"config file {path}: cannot be read ({error.strerror})") from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as error:
+        raise ValueError(f"config file {path}: not valid YAML ({error})") from None
+    if data is None:
+        data = {}
+    try:
+        _check_keys(data, ExperimentConfig, "")
+    except ValueError as error:
+        raise ValueError(f"config file {path}: {error}") from None
+    base = defaults if defaults is not None else ExperimentConfig()
+    try:
+        config = yaml_load_typed(schema=ExperimentConfig, data=text or "{}",
+                                 defaults=copy.deepcopy(base))
+        config.validate()
+    except (ValueError, TypeError, RuntimeError) as error:
+        raise ValueError(f"config file {path}: {error}") from None
+    return config
+
+
+def _fields(schema) -> dict[str, Any]:
+    """Field name -> type of a dataclass or of a pydrake config struct."""
+    if dataclasses.is_dataclass(schema):
+        return {f.name: f.type for f in dataclasses.fields(schema)}
+    return {f.name: f.type for f in schema.__fields__}
+
+
+def _check_keys(data: Any, schema, where: str) -> None:
+    """ValueError naming the first unknown key or wrongly typed value of ``data``."""
+    label = where.rstrip(".") or "the file"
+    if not isinstance(data, Mapping):
+        raise ValueError(f"{label}: expected a mapping of keys, got {data!r}")
+    fields = _fields(schema)
+    for key, value in data.items():
+        name = f"{where}{key}"
+        if key not in fields:
+            raise ValueError(f"{name}: unknown key; known keys here: {', '.join(fields)}")
+        _check_value(value, fields[key], name)
+
+
+def _check_value(value: Any, kind, name: str) -> None:
+    origin, args = get_origin(kind), get_args(kind)
+    if origin is Union:
+        options = [a for a in args if a is not type(None)]
+        if value is None and len(options) < len(args):
+            return
+        _check_value(value, options[0], name)
+        return
+    if origin is list:
+        if not isinstance(value, list):
+            raise ValueError(f"{name}: expected a list, got {value!r}")
+        for index, item in enumerate(value):
+            _check_value(item, args[0], f"{name}[{index}]")
+        return
+    if kind is bool:
+        ok, what = isinstance(value, bool), "true or false"
+    elif kind is int:
+        ok, what = _is_int(value), "an integer"
+    elif kind is float:
+        ok = isinstance(value, int | float) and not isinstance(value, bool)
+        what = "a number"
+    elif kind is str:
+        ok, what = isinstance(value, str), "a string"
+    elif dataclasses.is_dataclass(kind) or hasattr(kind, "__fields__"):
+        _check_keys(value, kind, f"{name}.")
+        return
+    else:
+        return
+    if not ok:
+        raise ValueError(f"{name}: expected {what}, got {value!r}")
 
 
 def derived_seeds(seed: int, cell: str) -> tuple[int, int]:

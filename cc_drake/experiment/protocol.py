@@ -18,14 +18,13 @@ killed and restarted run ends exactly as an uninterrupted one. Files a planner n
 besides the JSON state (e.g. a policy network) go in ``checkpoint.directory``, written
 before the ``save`` that refers to them.
 
-:func:`make_planner` returns the planner of a config: :class:`CEMPlanner` for "cem";
-for "ppo", ``cc_drake.planners.ppo.experiment_planner(config)``, which the PPO module
-provides (a clear ValueError until it exists).
+The planners themselves live beside this module: :mod:`cc_drake.experiment.cem_planner`
+and :mod:`cc_drake.experiment.ppo_planner`; :func:`cc_drake.experiment.adapters.make_planner`
+picks one for a config.
 """
 
 from __future__ import annotations
 
-import importlib
 import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -39,7 +38,6 @@ __all__ = [
     "Planner",
     "SearchOutcome",
     "SearchProblem",
-    "make_planner",
 ]
 
 ITERATION_COLUMNS: tuple[str, ...] = (
@@ -172,40 +170,3 @@ class Planner(Protocol):
         callback: Callable[[IterationRow], None] | None = None,
     ) -> SearchOutcome:
         """Search, resuming from ``checkpoint.load()`` if it holds a state."""
-
-
-def make_planner(config) -> Planner:
-    """The planner of an :class:`~cc_drake.experiment.config.ExperimentConfig`.
-
-    Raises ValueError for "ppo" while ``cc_drake.planners.ppo`` (or its dependencies,
-    torch and stable-baselines3) are missing or it has no ``experiment_planner``.
-    """
-    if config.planner == "cem":
-        from cc_drake.experiment.cem_planner import CEMPlanner
-
-        return CEMPlanner(config.search)
-    if config.planner != "ppo":
-        raise ValueError(f"planner {config.planner!r} is unknown; choose one of cem, ppo")
-    try:
-        module = importlib.import_module("cc_drake.planners.ppo")
-    except ModuleNotFoundError as error:
-        if error.name == "cc_drake.planners.ppo":
-            raise ValueError(
-                "planner 'ppo' is not available yet: cc_drake.planners.ppo does not exist "
-                "in this installation; use --planner cem"
-            ) from None
-        raise ValueError(
-            f"planner 'ppo' needs the module {error.name!r}: install the RL extras "
-            "(pip install 'cc-drake[rl]', torch CPU build first)"
-        ) from None
-    factory = getattr(module, "experiment_planner", None)
-    if factory is None:
-        raise ValueError(
-            "planner 'ppo' is not available yet: cc_drake.planners.ppo has no "
-            "experiment_planner(config) for the experiment runner; use --planner cem"
-        )
-    planner = factory(config)
-    if not isinstance(planner, Planner):
-        raise ValueError(f"cc_drake.planners.ppo.experiment_planner returned {planner!r}, "
-                         "which is not a cc_drake.experiment.Planner")
-    return planner

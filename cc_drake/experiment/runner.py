@@ -9,7 +9,9 @@ For each cell and seed (:class:`WorkItem`):
 3. re-run the best plan on the fit objects (same engine) and, with a second engine built
    only now, on the test objects; fit q_M on the fit trajectories and score the test
    set: ``scorer.score(fit, fit_labels, test, test_labels)``;
-4. write the seed's files, then the folder's results, summary and table.
+4. write the seed's files, then the folder's results, summary and table (the plots
+   are drawn by :func:`cc_drake.viz.plots.write_result_plots`, which the command line
+   calls after a run).
 
 Everything is validated before anything is simulated: the config, the backend and
 worker count, the planner, the output folder (created, then a probe file written), a
@@ -31,6 +33,7 @@ from typing import Any
 import numpy as np
 import yaml
 
+from cc_drake.experiment.adapters import make_planner
 from cc_drake.experiment.checkpoint import CheckpointStore
 from cc_drake.experiment.config import ExperimentConfig, config_differences, derived_seeds
 from cc_drake.experiment.files import (
@@ -40,8 +43,13 @@ from cc_drake.experiment.files import (
     write_text_atomic,
 )
 from cc_drake.experiment.paper import cell_metadata
-from cc_drake.experiment.protocol import IterationRow, Planner, make_planner
-from cc_drake.experiment.results import cell_folder_name, software_versions, write_results
+from cc_drake.experiment.protocol import IterationRow, Planner
+from cc_drake.experiment.results import (
+    cell_folder_name,
+    normalise_row,
+    software_versions,
+    write_results,
+)
 
 __all__ = ["ExperimentReport", "WorkItem", "run_experiment", "work_items"]
 
@@ -111,7 +119,7 @@ def run_experiment(
     for item in items:
         _check_existing(item, planner)
     with runner:
-        write_text_atomic(out / "config.yaml", yaml.safe_dump(config.to_dict(), sort_keys=False))
+        write_text_atomic(out / "config.yaml", config.to_yaml())
         _write_versions(out)
         rows = {index: _finished_row(item) for index, item in enumerate(items)}
         for index, row in rows.items():
@@ -127,22 +135,8 @@ def run_experiment(
             rows[todo[position]] = row
             table = write_results(out, [r for r in rows.values() if r is not None],
                                   rq=config.rq)
-    _write_plots(out, quiet=quiet)
     return ExperimentReport(out=out, rows=[rows[index] for index in range(len(items))],
                             table=table)
-
-
-def _write_plots(out: Path, *, quiet: bool) -> None:
-    """The result plots of every cell into ``out/plots/<cell>/`` (matplotlib, Graphviz)."""
-    import warnings
-
-    from cc_drake.viz.plots import write_result_plots
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore" if quiet else "default")
-        paths = write_result_plots(out)
-    if not quiet:
-        print(f"plots: {len(paths)} files in {out / 'plots'}", file=sys.stderr)
 
 
 def work_items(config: ExperimentConfig, out: Path) -> list[WorkItem]:
@@ -217,11 +211,20 @@ def _finished_row(item: WorkItem) -> dict[str, Any] | None:
     if not path.exists():
         return None
     scores = read_json(path, what="test scores")
+    if isinstance(scores, dict):
+        scores = normalise_row(scores)  # folders written before c, s, r were renamed
     missing = [key for key in TEST_SCORE_KEYS if not isinstance(scores, dict) or key not in scores]
     if missing or scores["cell"] != item.cell or scores["seed"] != item.seed:
         raise ValueError(f"test scores {path} are corrupt (missing {missing} or another "
                          "cell/seed); delete the file to redo that seed")
-    return {key: scores[key] for key in TEST_SCORE_KEYS}
+    return _row(scores)
+
+
+def _row(scores: dict[str, Any]) -> dict[str, Any]:
+    """The results row of a seed's test scores (degenerate and n_failed when recorded)."""
+    row = {key: scores[key] for key in TEST_SCORE_KEYS}
+    row.update({key: scores[key] for key in ("degenerate", "n_failed") if key in scores})
+    return row
 
 
 def _write_versions(out: Path) -> None:
@@ -277,7 +280,7 @@ def _run_item(item: WorkItem, *, config: ExperimentConfig, planner: Planner, bac
     scorer = config.make_scorer()
     start = time.perf_counter()
     with RolloutEngine(sets.fit.factors + sets.eval.factors, backend=backend,
-                       workers=workers) as engine:
+                       workers=workers, config=config.scene) as engine:
         build_seconds = time.perf_counter() - start
         objective = PlanObjective(engine=engine, scorer=scorer, fit_labels=sets.fit.labels,
                                   eval_labels=sets.eval.labels)
@@ -310,7 +313,8 @@ def _test(item: WorkItem, *, config, planner, sets, scorer, best_plan, fit_rollo
     from cc_drake.rollout import RolloutEngine
 
     backend, workers = engine_options
-    with RolloutEngine(sets.test.factors, backend=backend, workers=workers) as engine:
+    with RolloutEngine(sets.test.factors, backend=backend, workers=workers,
+                       config=config.scene) as engine:
         test_rollout = engine.run(best_plan)[0]
     score = scorer.score(fit_rollout.trajectories, sets.fit.labels,
                          test_rollout.trajectories, sets.test.labels)
@@ -330,7 +334,7 @@ def _test(item: WorkItem, *, config, planner, sets, scorer, best_plan, fit_rollo
         "test_failures": [f for f in test_rollout.failures if f is not None],
     }
     write_json_atomic(item.directory / "test_scores.json", scores)
-    return {key: scores[key] for key in TEST_SCORE_KEYS}
+    return _row(scores)
 
 
 def _seeded_scenario(item: WorkItem, config: ExperimentConfig):

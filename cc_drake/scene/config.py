@@ -1,6 +1,9 @@
-"""How a variation is simulated (not what it is: that is :class:`cc_drake.Factors`)."""
+"""How a variation is simulated (not what it is: that is :class:`cc_drake.Factors`).
 
-from __future__ import annotations
+This module deliberately does not use ``from __future__ import annotations``: Drake's
+typed YAML (``yaml_load_typed``) reads :class:`SceneConfig`'s field types from the class.
+"""
+
 
 import dataclasses
 
@@ -48,6 +51,11 @@ class SceneConfig:
     link_drag: str = "joint"
 
     def __post_init__(self) -> None:
+        self.validate()
+
+    def validate(self) -> None:
+        """ValueError naming the first invalid setting (run again after a typed-YAML
+        load, which sets the fields after construction)."""
         if self.spinning_model not in SPINNING_MODELS:
             raise ValueError(f"SceneConfig: spinning_model = {self.spinning_model!r} is unknown; "
                              f"choose one of {list(SPINNING_MODELS)}")

@@ -5,7 +5,7 @@ Free of Drake: trajectories (N, T, d) from any simulator, positions in metres.
 - :func:`soft_dtw_divergence_matrix`: D(x, y) = sdtw(x, y) - ½(sdtw(x, x) + sdtw(y, y)).
 - :class:`KMedoidsClustering` (fast default) and :class:`TimeSeriesKMeansClustering`
   (the original's tslearn soft-DTW k-means): q_M with two clusters.
-- :class:`Scorer` → :class:`ScoreResult`: C (F1), S (silhouette), R = C + k·S.
+- :class:`ScorerConfig` (plain data, typed YAML) → :class:`Scorer` → :class:`ScoreResult`: C (F1), S (silhouette), R = C + k·S.
 - ``DEFAULT_GAMMA``: γ in m², chosen by the study in docs/scoring.md.
 """
 
@@ -16,6 +16,7 @@ from cc_drake.scoring.clustering import (
     best_medoid_pair,
     map_clusters_to_groups,
 )
+from cc_drake.scoring.config import DEFAULT_RESOLUTION, ScorerConfig
 from cc_drake.scoring.divergence import (
     DEFAULT_GAMMA,
     ORIGINAL_GAMMA,
@@ -26,7 +27,7 @@ from cc_drake.scoring.divergence import (
     soft_dtw_matrix,
     soft_dtw_matrix_and_cross,
 )
-from cc_drake.scoring.scorer import DEFAULT_RESOLUTION, DEGENERATE_REASONS, Scorer, ScoreResult
+from cc_drake.scoring.scorer import DEGENERATE_REASONS, Scorer, ScoreResult
 
 __all__ = [
     "DEFAULT_RESOLUTION",
@@ -37,6 +38,7 @@ __all__ = [
     "KMedoidsClustering",
     "ScoreResult",
     "Scorer",
+    "ScorerConfig",
     "TimeSeriesKMeansClustering",
     "best_medoid_pair",
     "divergence_from_soft_dtw",

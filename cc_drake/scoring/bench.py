@@ -14,8 +14,10 @@ import time
 
 import numpy as np
 
+from cc_drake.episode import FRAME_PERIOD
+from cc_drake.scoring.config import DEFAULT_RESOLUTION
 from cc_drake.scoring.divergence import DEFAULT_GAMMA, soft_dtw_matrix
-from cc_drake.scoring.scorer import DEFAULT_RESOLUTION, Scorer
+from cc_drake.scoring.scorer import Scorer
 
 __all__ = [
     "STUDY_VARIANTS",
@@ -26,7 +28,6 @@ __all__ = [
     "synthetic_trajectories",
 ]
 
-FRAME_PERIOD = 0.004  # s, one frame per 4 ms physics step
 CUBE_START = np.array([0.0, 0.0, 0.0325])  # m, cube centre resting on the table
 STUDY_GAMMAS = (1e-6, 1e-5, 1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.5)
 STUDY_DOWNSAMPLES = (1, 2, 3, 6)

@@ -15,6 +15,7 @@ a count in ``Scorer.degenerate_counts``. Wrong shapes or labels raise ValueError
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 
 import numpy as np
@@ -26,10 +27,9 @@ from cc_drake.scoring.clustering import (
     TimeSeriesKMeansClustering,
     map_clusters_to_groups,
 )
+from cc_drake.scoring.config import DEFAULT_RESOLUTION, ScorerConfig
 from cc_drake.scoring.divergence import (
     DEFAULT_GAMMA,
-    ORIGINAL_GAMMA,
-    _check_gamma,
     divergence_from_soft_dtw,
     soft_dtw_matrix,
     soft_dtw_matrix_and_cross,
@@ -74,8 +74,6 @@ class _Degenerate(Exception):
         self.eval_assignment = eval_assignment
 
 
-DEFAULT_RESOLUTION = 1e-4
-"""Positions are rounded to 0.1 mm before scoring (see :class:`Scorer`)."""
 
 
 class Scorer:
@@ -114,34 +112,27 @@ class Scorer:
         downsample: int = 1,
         resolution: float = DEFAULT_RESOLUTION,
     ):
-        self.gamma = _check_gamma(gamma)
-        if clustering not in ("kmedoids", "tslearn"):
-            raise ValueError(f'clustering must be "kmedoids" or "tslearn", got {clustering!r}')
-        if silhouette not in ("divergence", "dtw"):
-            raise ValueError(f'silhouette must be "divergence" or "dtw", got {silhouette!r}')
-        if not (np.isfinite(silhouette_weight) and silhouette_weight >= 0.0):
-            raise ValueError(f"silhouette_weight must be finite and ≥ 0, got {silhouette_weight!r}")
-        if int(downsample) != downsample or downsample < 1:
-            raise ValueError(f"downsample must be an integer ≥ 1, got {downsample!r}")
-        self.clustering = clustering
-        self.silhouette = silhouette
-        self.silhouette_weight = float(silhouette_weight)
-        self.downsample = int(downsample)
-        if not (np.isfinite(resolution) and resolution >= 0.0):
-            raise ValueError(f"resolution must be finite and ≥ 0 (m), got {resolution!r}")
-        self.resolution = float(resolution)
+        config = ScorerConfig(gamma=gamma, clustering=clustering, silhouette=silhouette,
+                              silhouette_weight=silhouette_weight, downsample=downsample,
+                              resolution=resolution)  # validates every argument
+        self.gamma = float(config.gamma)
+        self.clustering = config.clustering
+        self.silhouette = config.silhouette
+        self.silhouette_weight = float(config.silhouette_weight)
+        self.downsample = int(config.downsample)
+        self.resolution = float(config.resolution)
         self.degenerate_counts: dict[str, int] = dict.fromkeys(DEGENERATE_REASONS, 0)
         self.n_scored = 0
 
     @classmethod
+    def from_config(cls, config: ScorerConfig) -> Scorer:
+        """The scorer of a :class:`~cc_drake.scoring.config.ScorerConfig`."""
+        return cls(**dataclasses.asdict(config))
+
+    @classmethod
     def original_recipe(cls, *, silhouette_weight: float = 0.1) -> Scorer:
         """The original system's scoring: tslearn soft-DTW k-means, γ 0.5, DTW silhouette."""
-        return cls(
-            gamma=ORIGINAL_GAMMA,
-            clustering="tslearn",
-            silhouette="dtw",
-            silhouette_weight=silhouette_weight,
-        )
+        return cls.from_config(ScorerConfig.original(silhouette_weight=silhouette_weight))
 
     def score(self, fit_trajectories, fit_labels, eval_trajectories, eval_labels) -> ScoreResult:
         """R for fit (N, T, d) + labels (N,) and evaluation (M, T, d) + labels (M,).

@@ -23,12 +23,14 @@ from pathlib import Path
 
 import numpy as np
 
-PAPER_CELLS = {"rq1": 5, "rq2": 5 * 2 * 7, "rq3": 5 * 5, "rq4": 18, "rq5": 6}
-"""Cells of each research question (RQ2: 5 factors x 2 chains x 7 levels; RQ3: 5 x 5)."""
-PAPER_BUDGET = {"seeds": 5, "iterations": 100, "plans": 5, "episodes_per_plan": 40,
-                "test_episodes": 40, "variations_built": 60}
-"""Per seed: 100 iterations x 5 plans x (20 fit + 20 eval) episodes; the test replays the
-best plan on 20 fit + 20 test objects (60 diagrams built in all)."""
+PAPER_CELLS = {"rq1": 5, "rq2": 5 * (1 + 2 * 6), "rq3": 5 * (1 + 4), "rq4": 18, "rq5": 6}
+"""Cells each research question runs (RQ2: per factor the full-range F cell, which is
+level 0 of both chains, and levels 1-6 of chains L and R; RQ3: F and gap levels 1-4)."""
+PAPER_BUDGET = {"seeds": 5, "iterations": 100, "plans": 5, "episodes_per_plan": 20,
+                "test_episodes": 30, "variations_built": 40}
+"""Per seed of the ``paper`` profile: 100 iterations x 5 plans x (10 fit + 10 eval)
+episodes; the test replays the best plan on the 10 fit + 20 test objects (40 diagrams
+built in all)."""
 
 
 def side_by_side(*, variations: int = 8, plans: int = 4, rounds: int = 3, seed: int = 0) -> dict:

@@ -31,7 +31,7 @@ import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
-from cc_drake.systems.plan_source import FRAME_PERIOD
+from cc_drake.episode import FRAME_PERIOD
 from cc_drake.viz import GROUP_COLOURS
 from cc_drake.viz.results import (
     SeedRun,

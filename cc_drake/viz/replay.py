@@ -300,7 +300,7 @@ def record_replay(
     """Records the rollout into ``meshcat``'s animation (looping) and publishes it."""
     from pydrake.geometry import MeshcatAnimation
 
-    from cc_drake.systems.plan_source import FRAME_PERIOD
+    from cc_drake.episode import FRAME_PERIOD
 
     if not (np.isfinite(slow_motion) and slow_motion > 0):
         raise ValueError(f"slow_motion = {slow_motion!r} is invalid: must be > 0")

@@ -90,7 +90,7 @@ def test_tiny_rq1_run_writes_every_file(tiny_run):
     assert list(summary) == list(SUMMARY_COLUMNS)
     assert (summary["paper_f1"], summary["paper_clust"]) == ("1.0", "0.909")
     table = (tiny_run / "table.md").read_text()
-    assert "Table 2" in table and "| mass |" in table
+    assert "Table 2" in table and "| Mass | F |" in table
     assert "(paper 1.00)" in table and "(paper 0.909)" in table
     assert f"{scores['f1']:.2f} ± 0.00 (paper 1.00)" in table
 
@@ -105,7 +105,7 @@ def test_rerun_of_a_finished_run_simulates_nothing(tiny_run, no_simulation):
 def test_a_different_config_in_the_same_folder_is_refused(tiny_run, no_simulation, capsys):
     assert main([*TINY, "--out", str(tiny_run), "--iterations", "3"]) == 2
     error = capsys.readouterr().err
-    assert "different config" in error and "search.n_iterations: 2 (folder) vs 3 (now)" in error
+    assert "different config" in error and "cem.n_iterations: 2 (folder) vs 3 (now)" in error
 
 
 def test_a_killed_run_resumes_to_the_uninterrupted_result(tiny_run, tmp_path):
@@ -199,3 +199,60 @@ def test_a_corrupt_cem_state_is_a_clear_error(tiny_run, tmp_path, no_simulation,
     error = capsys.readouterr().err
     assert f"checkpoint {seed_dir.resolve() / 'checkpoint.json'} is unusable" in error
     assert "mean has shape (1, 1)" in error
+
+
+def test_a_config_overlay_sets_the_scene_of_every_engine(tmp_path, monkeypatch):
+    overlay = tmp_path / "overlay.yaml"
+    overlay.write_text("scene:\n  plant:\n    time_step: 0.001\n")
+    real, seen = rollout.RolloutEngine, []
+
+    def recording_engine(factor_sets, **options):
+        seen.append(options["config"].plant.time_step)
+        return real(factor_sets, **options)
+
+    monkeypatch.setattr(rollout, "RolloutEngine", recording_engine)
+    out = tmp_path / "run"
+    assert main([*TINY, "--iterations", "1", "--config", str(overlay), "--out", str(out)]) == 0
+    assert seen == [0.001, 0.001]  # the search engine and the test engine
+    saved = yaml.safe_load((out / "config.yaml").read_text())
+    assert saved["scene"]["plant"]["time_step"] == 0.001
+    from cc_drake.cli.replay import _scene_of
+
+    assert _scene_of(out).plant.time_step == 0.001  # the replay simulates the same scene
+
+
+def test_a_bad_config_file_is_refused_before_any_work(tmp_path, no_simulation, capsys):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("cem:\n  n_plan: 3\n")
+    assert main([*TINY, "--config", str(bad), "--out", str(tmp_path / "out")]) == 2
+    error = capsys.readouterr().err
+    assert "bad.yaml" in error and "cem.n_plan: unknown key" in error
+    assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("rq", "selection", "cells", "expected"),
+    [
+        ("rq2", ["--factor", "size", "--level", "6", "--chain", "R"], ["rq2/size/R/6"],
+         ["Table 3", "| Size | F |", "|  | R | [0.09993,0.09995][0.09998,0.1] |", "(paper 0.996)"]),
+        ("rq3", ["--factor", "gravity", "--level", "4"], ["rq3/gravity/4"],
+         ["Table 4", "| Gravity | F |", "(paper 1.00)"]),
+        ("rq4", ["--factor", "gravity"],
+         ["rq4/gravity/size", "rq4/gravity/lateral_friction", "rq4/gravity/spinning_friction"],
+         ["Table 5", "Table 6", "Gravity", "(paper 0.90)"]),
+        ("rq5", [], [f"rq5/C{k}" for k in range(1, 7)], ["Table 9", "C1", "C6", "(paper 0.848)"]),
+    ],
+)
+def test_a_tiny_run_of_each_rq_renders_the_papers_table(rq, selection, cells, expected, tmp_path):
+    out = tmp_path / rq
+    tiny = ["experiment", rq, *selection, "--iterations", "1", "--plans", "2", "--objects",
+            "2", "--seeds", "1", "--quiet", "--out", str(out)]
+    assert main(tiny) == 0
+    rows = json.loads((out / "results.json").read_text())
+    assert [row["cell"] for row in rows] == cells
+    table = (out / "table.md").read_text()
+    for text in expected:
+        assert text in table, text
+    row = rows[0]
+    assert f"{row['f1']:.2f} ± 0.00 (paper" in table

@@ -3,54 +3,105 @@
 import csv
 import json
 import math
+import re
 import sys
 import types
 
 import numpy as np
 import pytest
 import yaml
+from pydrake.common.yaml import yaml_dump_typed
 
 from cc_drake.experiment import (
     PROFILES,
     CEMPlanner,
     CheckpointStore,
-    ExperimentConfig,
     IterationRow,
     PlanObjective,
     SearchProblem,
     derived_seeds,
+    load_config,
     make_planner,
     resolve_config,
 )
 from cc_drake.experiment.files import read_json, write_json_atomic
 from cc_drake.experiment.paper import paper_values
 from cc_drake.experiment.results import render_table, summarize
-from cc_drake.scoring import Scorer
+from cc_drake.scene import SceneConfig
+from cc_drake.scoring import Scorer, ScorerConfig
 
 
 def test_paper_profile_is_spec_section_7():
     config = resolve_config(rq="rq1", profile="paper")
-    assert (config.search.n_plans, config.search.n_iterations) == (5, 100)
-    assert config.search.elite_fraction == 0.4
-    assert config.objects.fit == config.objects.eval == config.objects.test == (10, 10)
+    assert (config.cem.n_plans, config.cem.n_iterations) == (5, 100)
+    assert config.cem.elite_fraction == 0.4 and config.cem.n_elite == 2
+    assert config.cem.sampler == "uniform"  # the original's bounds refit
+    # 20 environments per plan, as the paper's CEM; a test set as every profile's
+    assert sum(config.objects.fit) + sum(config.objects.eval) == 20
+    assert config.objects.test == [10, 10]
     assert config.ppo.n_iterations == 500  # the same simulation budget as CEM
+    assert config.scorer == ScorerConfig.original()
     assert config.scorer.silhouette_weight == 0.1
 
 
 def test_profiles_and_overrides():
     assert set(PROFILES) == {"quick", "default", "paper"}
     quick = resolve_config(rq="rq1", profile="quick", factor="mass")
-    assert (quick.search.n_plans, quick.search.n_iterations, quick.objects.fit) == (4, 4, (5, 5))
+    assert (quick.cem.n_plans, quick.cem.n_iterations, quick.objects.fit) == (4, 4, [5, 5])
     tiny = resolve_config(rq="rq1", n_iterations=2, n_plans=2, objects=2, seeds=4, seed=3)
-    assert (tiny.search.n_plans, tiny.search.n_iterations, tiny.objects.test) == (2, 2, (2, 2))
+    assert (tiny.cem.n_plans, tiny.cem.n_iterations, tiny.objects.test) == (2, 2, [2, 2])
     assert tiny.experiment_seeds == [3, 4, 5, 6]
+    assert tiny.ppo.n_iterations == 4  # PPO follows CEM's budget
+    assert yaml_dump_typed(resolve_config(rq="rq1").scene) == yaml_dump_typed(SceneConfig())
 
 
-def test_config_round_trips_through_yaml():
-    config = resolve_config(rq="rq4", factor="size", profile="quick", seeds=2)
-    data = yaml.safe_load(yaml.safe_dump(config.to_dict()))
-    assert data == config.to_dict()
-    assert ExperimentConfig.from_dict(data) == config
+def test_config_round_trips_through_drakes_typed_yaml(tmp_path):
+    config = resolve_config(rq="rq2", factor="size", profile="quick", seeds=2, levels=[0, 6],
+                            chains=["L"])
+    config.scene.plant.time_step = 0.001
+    path = tmp_path / "config.yaml"
+    path.write_text(config.to_yaml())
+    again = load_config(path)
+    assert again.to_yaml() == config.to_yaml()
+    assert (again.levels, again.chains, again.scene.plant.time_step) == ([0, 6], ["L"], 0.001)
+    assert again.to_dict() == yaml.safe_load(path.read_text())
+
+
+def test_a_config_file_overlays_the_profile(tmp_path):
+    path = tmp_path / "overlay.yaml"
+    path.write_text("scene:\n  plant:\n    time_step: 0.001\ncem:\n  n_iterations: 7\n")
+    config = resolve_config(rq="rq1", profile="quick", config_file=path, seeds=2)
+    assert config.scene.plant.time_step == 0.001
+    # the rest of the plant config is the scene's default, not Drake's
+    assert config.scene.plant.discrete_contact_approximation == "lagged"
+    assert (config.cem.n_plans, config.cem.n_iterations, config.seeds) == (4, 7, 2)
+    assert config.objects.fit == [5, 5]  # the profile's
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("scene:\n  plant:\n    time_stp: 0.001\n", "scene.plant.time_stp: unknown key"),
+        ("cem:\n  n_plans: many\n", "cem.n_plans: expected an integer, got 'many'"),
+        ("scene:\n  plant:\n    time_step: 0.003\n", "scene: SceneConfig: plant.time_step"),
+        ("scorer:\n  gamma: -1\n", "scorer: gamma must be a finite number > 0"),
+        ("objects:\n  fit: [1]\n", "objects.fit = [1] is invalid"),
+        ("colour: red\n", "colour: unknown key"),
+        ("- 1\n", "expected a mapping"),
+        ("scene: [\n", "not valid YAML"),
+    ],
+)
+def test_bad_config_files_are_refused_naming_the_key(tmp_path, text, message):
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    with pytest.raises(ValueError, match=re.escape(message)) as error:
+        resolve_config(rq="rq1", config_file=path)
+    assert str(path) in str(error.value)
+
+
+def test_a_missing_config_file_is_a_clear_error(tmp_path):
+    with pytest.raises(ValueError, match="cannot be read"):
+        resolve_config(rq="rq1", config_file=tmp_path / "none.yaml")
 
 
 @pytest.mark.parametrize(
@@ -71,15 +122,13 @@ def test_bad_configs_are_clear_errors(kwargs, message):
         resolve_config(**kwargs)
 
 
-def test_scorer_settings_cover_every_scorer_argument():
+def test_scorer_config_covers_every_scorer_argument():
     import dataclasses
     import inspect
 
-    from cc_drake.experiment import ScorerSettings
-
     arguments = inspect.signature(Scorer.__init__).parameters
-    assert {f.name for f in dataclasses.fields(ScorerSettings)} == set(arguments) - {"self"}
-    for field in dataclasses.fields(ScorerSettings):  # the config's defaults are the scorer's
+    assert {f.name for f in dataclasses.fields(ScorerConfig)} == set(arguments) - {"self"}
+    for field in dataclasses.fields(ScorerConfig):  # the config's defaults are the scorer's
         assert field.default == arguments[field.name].default, field.name
 
 
@@ -117,14 +166,17 @@ def test_summary_is_mean_and_std_over_seeds():
 
 def test_tables_carry_the_papers_values():
     rq1 = render_table("rq1", summarize(_rows(["rq1/mass", "rq1/size"])))
-    assert "| mass | 0.95 ± 0.05 (paper 1.00) | 0.800 ± 0.000 (paper 0.909) |" in rq1
+    assert ("| Mass | F | [0.01,0.1733][0.3367,0.5] | 0.95 ± 0.05 (paper 1.00) | "
+            "0.800 ± 0.000 (paper 0.909) |") in rq1
     assert "Table 2" in rq1 and "(paper 0.879)" in rq1
     rq2 = render_table("rq2", summarize(_rows(["rq2/mass/L/6", "rq2/mass/L/3"])))
-    assert "mass (L, 6)" in rq2 and "(paper 0.910)" in rq2 and "(paper —)" in rq2
+    assert ("|  | L | [0.01,0.0102][0.0104,0.0107] | 0.95 ± 0.05 (paper 1.00) | "
+            "0.800 ± 0.000 (paper 0.910) |") in rq2
+    assert "| Mass | L | 3 |" in rq2 and "(paper —)" in rq2
     rq4 = render_table("rq4", summarize(_rows(["rq4/size/mass", "rq4/size/gravity"])))
-    assert "## CEM F1" in rq4 and "| size | " in rq4 and "(paper 0.788)" in rq4
+    assert "## CEM: F1" in rq4 and "| Size | " in rq4 and "(paper 0.788)" in rq4
     rq5 = render_table("rq5", [dict(r, factor="") for r in summarize(_rows(["rq5/C2"]))])
-    assert "C2 (G->L: L)" in rq5 and "(paper 0.626)" in rq5
+    assert "C2 G→L, cluster L" in rq5 and "(paper 0.626)" in rq5
 
 
 def test_iteration_row_round_trips_exactly():
@@ -240,12 +292,8 @@ def test_cem_planner_satisfies_the_protocol():
     assert planner.n_iterations == 10  # the default profile: 5 plans x 10 iterations
 
 
-def test_ppo_without_its_module_is_a_clear_error(monkeypatch):
+def test_ppo_without_its_dependencies_is_a_clear_error(monkeypatch):
     config = resolve_config(rq="rq1", planner="ppo")
-    monkeypatch.setitem(sys.modules, "cc_drake.planners.ppo", None)
-    with pytest.raises(ValueError, match="planner 'ppo' is not available yet"):
-        make_planner(config)
-    module = types.ModuleType("cc_drake.planners.ppo")
-    monkeypatch.setitem(sys.modules, "cc_drake.planners.ppo", module)
-    with pytest.raises(ValueError, match="has no experiment_planner"):
+    monkeypatch.setitem(sys.modules, "cc_drake.experiment.ppo_planner", None)
+    with pytest.raises(ValueError, match="planner 'ppo' needs the module"):
         make_planner(config)
