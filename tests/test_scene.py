@@ -144,3 +144,13 @@ def test_scene_config_rejects_unknown_models():
 
 def test_the_default_step_is_the_time_step_studys_choice():
     assert SceneConfig().plant.time_step == pytest.approx(0.002)  # docs/time_step_study.md
+
+
+def test_scene_config_pickles_for_process_and_ray_workers():
+    import pickle
+
+    config = SceneConfig(link_drag="none")
+    config.plant.time_step = 0.001
+    again = pickle.loads(pickle.dumps(config))
+    assert (again.plant.time_step, again.link_drag) == (0.001, "none")
+    assert again.plant.discrete_contact_approximation == "lagged"

@@ -53,6 +53,13 @@ class SceneConfig:
     def __post_init__(self) -> None:
         self.validate()
 
+    def __reduce__(self):
+        # Drake's MultibodyPlantConfig does not pickle; its typed YAML does (process
+        # workers and Ray tasks receive the config this way).
+        from pydrake.common.yaml import yaml_dump_typed
+
+        return (_scene_config_from_yaml, (yaml_dump_typed(self),))
+
     def validate(self) -> None:
         """ValueError naming the first invalid setting (run again after a typed-YAML
         load, which sets the fields after construction)."""
@@ -71,3 +78,12 @@ class SceneConfig:
                 f"SceneConfig: plant.time_step = {step!r} must divide the "
                 f"{FRAME_PERIOD * 1e3:g} ms frame (e.g. 0.004, 0.002, 0.001)"
             )
+
+
+def _scene_config_from_yaml(text: str) -> SceneConfig:
+    """The inverse of ``SceneConfig.__reduce__``."""
+    from pydrake.common.yaml import yaml_load_typed
+
+    config = yaml_load_typed(schema=SceneConfig, data=text)
+    config.validate()
+    return config
