@@ -62,7 +62,6 @@ __all__ = [
     "ExperimentConfig",
     "derived_seeds",
     "load_config",
-    "ppo_for_budget",
     "profile_config",
     "resolve_config",
 ]
@@ -166,10 +165,6 @@ class ExperimentConfig:
 
         return Scorer.from_config(self.scorer)
 
-    def cem_config(self, seed: int) -> CEMConfig:
-        """CEM's config of one cell and seed."""
-        return dataclasses.replace(self.cem, seed=int(seed))
-
     def to_yaml(self) -> str:
         """The config as Drake's typed YAML (``config.yaml``); :func:`load_config` reads it."""
         from pydrake.common.yaml import yaml_dump_typed
@@ -202,22 +197,8 @@ def profile_config(profile: str, **fields: Any) -> ExperimentConfig:
                                            sampler="uniform"),
                     objects=_objects(5, 5, 10), scorer=ScorerConfig.original())
     preset = PPO_PRESETS["paper" if profile == "paper" else "default"]
-    base["ppo"] = ppo_for_budget(preset, base["cem"])
+    base["ppo"] = PPOConfig.matching_cem(base["cem"], preset)
     return ExperimentConfig(profile=profile, **{**base, **fields})
-
-
-def ppo_for_budget(ppo: PPOConfig, cem: CEMConfig) -> PPOConfig:
-    """``ppo`` with CEM's simulation budget: ``n_plans * n_iterations`` batch episodes,
-    updated every ``episodes_per_update`` episodes, or the largest divisor of the budget
-    below it (so that every update sees as many episodes).
-
-    >>> ppo_for_budget(PPO_PRESETS["default"], CEMConfig(n_plans=2, n_iterations=3)).n_iterations
-    6
-    """
-    budget = int(cem.n_plans) * int(cem.n_iterations)
-    per_update = max(d for d in range(1, min(ppo.episodes_per_update, budget) + 1)
-                     if budget % d == 0)
-    return dataclasses.replace(ppo, n_iterations=budget, episodes_per_update=per_update)
 
 
 def resolve_config(
@@ -262,7 +243,7 @@ def resolve_config(
             config.cem,
             n_plans=config.cem.n_plans if n_plans is None else n_plans,
             n_iterations=config.cem.n_iterations if n_iterations is None else n_iterations)
-        config.ppo = ppo_for_budget(config.ppo, config.cem)
+        config.ppo = PPOConfig.matching_cem(config.cem, config.ppo)
     if objects is not None:
         config.objects = _objects(objects, objects, objects)
     config.validate()

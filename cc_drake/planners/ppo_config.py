@@ -128,15 +128,22 @@ class PPOConfig:
     @classmethod
     def matching_cem(cls, cem_config, base: "PPOConfig | None" = None, **changes) -> "PPOConfig":
         """``base`` (default ``PPOConfig()``) with CEM's simulation budget and seed:
-        n_iterations = CEM iterations x plans.
+        n_iterations = CEM iterations x plans, updated every ``base.episodes_per_update``
+        episodes or the largest divisor of the budget below it (so that every update
+        sees as many episodes).
 
         >>> from cc_drake.planners import CEMConfig
         >>> PPOConfig.matching_cem(CEMConfig(n_plans=5, n_iterations=100)).n_iterations
         500
+        >>> PPOConfig.matching_cem(CEMConfig(n_plans=2, n_iterations=3)).episodes_per_update
+        3
         """
         n_iterations = int(cem_config.n_iterations) * int(cem_config.n_plans)
         base = cls() if base is None else base
+        per_update = max(d for d in range(1, min(base.episodes_per_update, n_iterations) + 1)
+                         if n_iterations % d == 0)
         return dataclasses.replace(base, **{"n_iterations": n_iterations,
+                                            "episodes_per_update": per_update,
                                             "seed": int(cem_config.seed), **changes})
 
     def sb3_kwargs(self) -> dict[str, Any]:
