@@ -1,10 +1,14 @@
 """Each factor changes the cube's trajectory the way physics says (real simulations)."""
 
+import gc
+import weakref
+
 import numpy as np
 import pytest
 from pydrake.multibody.plant import MultibodyPlantConfig
 
 from cc_drake import Factors
+from cc_drake.episode import CUBE_STATE_SIZE
 from cc_drake.rollout import RolloutEngine
 from cc_drake.scene import SceneConfig, Variation, cube_model_text, start_height
 from cc_drake.scene.friction import bullet_lateral_pairs, drake_coefficients, drake_pair
@@ -100,9 +104,12 @@ def test_factors_reach_the_context_and_the_model():
     assert variation.cube_body.get_mass(plant_context) == pytest.approx(0.1)
     assert variation.plant.gravity_field().gravity_vector()[2] == pytest.approx(-3.0)
     assert "0.06 0.06 0.06" in cube_model_text(size=0.06)
-    spin = variation.spinning_friction  # the default, C++ table model: built-in values
-    assert spin.mu_spin == pytest.approx(0.5 * 0.2)  # Bullet: the cube's 0.2 x the partner's 0.5
-    assert spin.inertia == pytest.approx(0.1 * 0.06**2 / 6)
+    # The default, C++ table model: the values are built into its "select" gain.
+    select = variation.spinning_friction.GetSubsystemByName("select").D()
+    f_z, w_z = CUBE_STATE_SIZE + 5, 9
+    assert select[2, f_z] == pytest.approx(0.5 * 0.2)  # Bullet: the cube's 0.2 x the partner's 0.5
+    time_step = variation.plant.time_step()
+    assert select[0, w_z] * time_step == pytest.approx(0.1 * 0.06**2 / 6)
     per_contact = Variation(factors, SceneConfig(spinning_model="per_contact"))
     spin_context = per_contact.spinning_friction.GetMyContextFromRoot(per_contact.context)
     mu_stage, mu_finger, inertia = spin_context.get_numeric_parameter(0).value()
@@ -154,3 +161,17 @@ def test_scene_config_pickles_for_process_and_ray_workers():
     again = pickle.loads(pickle.dumps(config))
     assert (again.plant.time_step, again.link_drag) == (0.001, "none")
     assert again.plant.discrete_contact_approximation == "lagged"
+
+
+def test_a_variation_is_freed_when_dropped():
+    """Building variations in a loop must not grow memory (the sbi baseline builds
+    thousands): on drake 1.51.1 a Python ``Diagram`` subclass was never freed. (The
+    study options with Python systems, per-contact spinning friction and exact link
+    drag, are still not freed: docs/rollout.md.)"""
+    variation = Variation(Factors())
+    variation.run(np.zeros((6, 9)))
+    alive = [weakref.ref(x) for x in (variation.diagram, variation.scene.diagram,
+                                      variation.plant, variation.scene)]
+    del variation
+    gc.collect()
+    assert [ref() is None for ref in alive] == [True] * len(alive)

@@ -1,8 +1,9 @@
 """One variation's scene as a composable Drake piece: :class:`CubeScene`.
 
-A ``CubeScene`` is a ``Diagram`` holding the ``MultibodyPlant`` and ``SceneGraph`` with
-the TriFinger, the stage and the cube loaded from SDF (``package://cc_drake/...``),
-the original's torque law (:class:`~cc_drake.systems.torque_law.FingerTorqueLaw`) and
+A ``CubeScene`` builds a ``Diagram`` (its ``diagram``) holding the ``MultibodyPlant``
+and ``SceneGraph`` with the TriFinger, the stage and the cube loaded from SDF
+(``package://cc_drake/...``), the original's torque law
+(:func:`~cc_drake.systems.torque_law.MakeFingerTorqueLaw`) and
 spinning friction (:mod:`cc_drake.systems.table_spinning_friction`, or the per-contact
 :class:`~cc_drake.systems.spinning_friction.SpinningFriction`), for
 one set of :class:`~cc_drake.Factors`. Add it to any ``DiagramBuilder``
@@ -32,6 +33,12 @@ lateral friction coefficients of every geometry are assigned before any Context
 exists (:mod:`cc_drake.scene.friction`); spinning friction is built into the table
 model's gains; mass with its inertia, the per-contact model's coefficients and the
 start pose are Context values, applied by :meth:`CubeScene.SetFactors`.
+
+The scene is a plain ``Diagram`` made with ``DiagramBuilder.Build`` and a Python object
+beside it (the plant, the model instances, ``SetFactors``), not a Python subclass of
+``Diagram``: on drake 1.51.1 a subclass built with ``BuildInto`` is never freed, nor is
+the diagram it is added to, so building variations in a loop (the estimation's sbi
+baseline builds thousands) grew without bound (~4.7 MB a variation, measured; docs/rollout.md).
 """
 
 from __future__ import annotations
@@ -49,7 +56,7 @@ from pydrake.math import RigidTransform
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import AddMultibodyPlant, CoulombFriction
 from pydrake.multibody.tree import SpatialInertia
-from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import Adder
 
 from cc_drake.episode import START_POSITIONS
@@ -59,8 +66,8 @@ from cc_drake.scene.config import SceneConfig
 from cc_drake.scene.friction import drake_coefficients, spinning_pairs
 from cc_drake.systems.link_drag import LinkDrag
 from cc_drake.systems.spinning_friction import SpinningFriction
-from cc_drake.systems.table_spinning_friction import TableSpinningFriction
-from cc_drake.systems.torque_law import FingerTorqueLaw, TorqueLawGains
+from cc_drake.systems.table_spinning_friction import MakeTableSpinningFriction
+from cc_drake.systems.torque_law import MakeFingerTorqueLaw, TorqueLawGains
 
 START_HEIGHT = 0.0325
 """Height (m) of the cube's centre at the start. The original starts every cube where
@@ -96,7 +103,7 @@ def cube_model_text(*, size: float) -> str:
     return text
 
 
-class CubeScene(Diagram):
+class CubeScene:
     """The plant, scene graph, torque law and spinning friction of one variation.
 
     Args:
@@ -104,13 +111,14 @@ class CubeScene(Diagram):
         config: simulation settings (``None``: :class:`SceneConfig` defaults).
 
     Attributes:
+        diagram: the scene's ``Diagram`` (named ``cube_scene``; the ports above): add it
+            to a builder with :func:`add_cube_scene` (or ``builder.AddSystem``).
         plant, scene_graph: the plant (named ``plant``) and its SceneGraph.
         robot, stage, cube: their model instances; ``cube_body`` the cube's body.
         spinning_friction: the system, or ``None`` when the config turns it off.
     """
 
     def __init__(self, factors: Factors, config: SceneConfig | None = None):
-        super().__init__()
         if not isinstance(factors, Factors):
             raise TypeError(f"factors must be a cc_drake.Factors, not {type(factors).__name__}")
         self.factors = factors
@@ -133,8 +141,7 @@ class CubeScene(Diagram):
 
         joint_drag = self.config.link_drag == "joint"
         gains = TorqueLawGains() if joint_drag else TorqueLawGains(link_drag=(0.0, 0.0, 0.0))
-        torque_law = builder.AddSystem(FingerTorqueLaw(gains))
-        torque_law.set_name("torque_law")
+        torque_law = builder.AddSystem(MakeFingerTorqueLaw(gains))
         builder.Connect(plant.get_state_output_port(self.robot),
                         torque_law.GetInputPort("robot_state"))
         builder.Connect(torque_law.GetOutputPort("torque"),
@@ -147,8 +154,20 @@ class CubeScene(Diagram):
         builder.ExportOutput(torque_law.GetOutputPort("torque"), "joint_torques")
         builder.ExportOutput(plant.get_contact_results_output_port(), "contact_results")
         builder.ExportOutput(scene_graph.get_query_output_port(), "query_object")
-        builder.BuildInto(self)
-        self.set_name("cube_scene")
+        self.diagram = builder.Build()
+        self.diagram.set_name("cube_scene")
+
+    def GetInputPort(self, name: str):
+        """The diagram's input port ``name`` (``joint_targets``)."""
+        return self.diagram.GetInputPort(name)
+
+    def GetOutputPort(self, name: str):
+        """The diagram's output port ``name`` (``cube_state``, ``robot_state``, ...)."""
+        return self.diagram.GetOutputPort(name)
+
+    def GetMyContextFromRoot(self, root_context):
+        """The scene diagram's Context inside ``root_context``."""
+        return self.diagram.GetMyContextFromRoot(root_context)
 
     def _AddForceSystems(self, builder) -> list:
         """Adds spinning friction and the exact link drag (as configured); returns their
@@ -157,7 +176,7 @@ class CubeScene(Diagram):
         self.spinning_friction, ports = None, []
         if config.spinning_friction:
             if config.spinning_model == "table":
-                spin = TableSpinningFriction(
+                spin = MakeTableSpinningFriction(
                     plant, self.cube_body, mu_spin=self._SpinningPairs()["cube_stage"],
                     inertia=self.factors.mass * self.factors.size**2 / 6.0)
                 contacts = (plant.get_generalized_contact_forces_output_port(self.cube),
@@ -260,13 +279,14 @@ class CubeScene(Diagram):
 
 def add_cube_scene(builder, factors: Factors, config: SceneConfig | None = None, *,
                    name: str = "cube_scene") -> CubeScene:
-    """Adds one variation's :class:`CubeScene` to ``builder`` and returns it.
+    """Adds one variation's :class:`CubeScene` (its ``diagram``) to ``builder``; returns it.
 
     Connect by name, e.g. ``builder.Connect(source.get_output_port(),
     scene.GetInputPort("joint_targets"))``; after building, call
     ``scene.SetFactors(root_context)`` on every new Context.
     """
-    scene = builder.AddSystem(CubeScene(factors, config))
-    scene.set_name(name)
+    scene = CubeScene(factors, config)
+    builder.AddSystem(scene.diagram)
+    scene.diagram.set_name(name)
     return scene
 

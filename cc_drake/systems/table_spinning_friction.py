@@ -41,8 +41,8 @@ _F_Z = CUBE_STATE_SIZE + 5
 """The vertical contact force in [cube state; generalized contact force (torque, force)]."""
 
 
-class TableSpinningFriction(Diagram):
-    """The spinning-friction torque of the table on the cube.
+def MakeTableSpinningFriction(plant, cube_body, *, mu_spin: float, inertia: float) -> Diagram:
+    """The spinning-friction torque of the table on the cube, as a plain ``Diagram``.
 
     .. pydrake_system::
 
@@ -62,38 +62,41 @@ class TableSpinningFriction(Diagram):
         plant: the finalized plant; ``cube_body`` its free cube.
         mu_spin: the pair coefficient (m).
         inertia: the cube's moment of inertia about z (kg·m²).
+
+    The diagram is named ``spinning_friction``; its ``select`` gain holds ``mu_spin`` at
+    (2, f_z) and ``inertia / h`` at (0, w_z). A function, not a ``Diagram`` subclass:
+    drake 1.51.1 never frees a Python subclass built with ``BuildInto`` (nor the diagram
+    holding it; docs/rollout.md).
     """
+    size = CUBE_STATE_SIZE + 6
+    # [x; -x; mu · f_z] with x = k·w_z + tau_z, the torque that would stop the spin
+    # within this step against the other contact torques (those of the last step).
+    k = inertia / plant.time_step()
+    select = np.zeros((3, size))
+    select[0, _W_Z], select[0, _TAU_Z] = k, 1.0
+    select[1] = -select[0]
+    select[2, _F_Z] = float(mu_spin)
+    compare = np.array([[-1.0, 0.0, 1.0], [0.0, -1.0, 1.0]])  # F - relu(±x)
+    place = np.zeros((plant.num_velocities(), 2))
+    place[cube_body.floating_velocities_start_in_v() + 2] = [1.0, -1.0]
+    builder = DiagramBuilder()
 
-    def __init__(self, plant, cube_body, *, mu_spin: float, inertia: float):
-        super().__init__()
-        self.mu_spin, self.inertia = float(mu_spin), float(inertia)
-        size = CUBE_STATE_SIZE + 6
-        # [x; -x; mu · f_z] with x = k·w_z + tau_z, the torque that would stop the spin
-        # within this step against the other contact torques (those of the last step).
-        k = inertia / plant.time_step()
-        select = np.zeros((3, size))
-        select[0, _W_Z], select[0, _TAU_Z] = k, 1.0
-        select[1] = -select[0]
-        select[2, _F_Z] = float(mu_spin)
-        compare = np.array([[-1.0, 0.0, 1.0], [0.0, -1.0, 1.0]])  # F - relu(±x)
-        place = np.zeros((plant.num_velocities(), 2))
-        place[cube_body.floating_velocities_start_in_v() + 2] = [1.0, -1.0]
-        builder = DiagramBuilder()
+    def add(system, name):
+        system.set_name(name)
+        return builder.AddSystem(system)
 
-        def add(system, name):
-            system.set_name(name)
-            return builder.AddSystem(system)
-
-        join = add(Multiplexer([CUBE_STATE_SIZE, 6]), "join")
-        chain = [add(MatrixGain(select), "select"),
-                 add(Saturation(np.zeros(3), np.full(3, np.inf)), "relu_spin_and_force"),
-                 add(MatrixGain(compare), "compare"),
-                 add(Saturation(np.zeros(2), np.full(2, np.inf)), "relu_margin"),
-                 add(MatrixGain(place), "place")]
-        builder.ExportInput(join.get_input_port(0), "cube_state")
-        builder.ExportInput(join.get_input_port(1), "contact_force")
-        builder.Connect(join.get_output_port(), chain[0].get_input_port())
-        for upstream, downstream in zip(chain[:-1], chain[1:], strict=True):
-            builder.Connect(upstream.get_output_port(), downstream.get_input_port())
-        builder.ExportOutput(chain[-1].get_output_port(), "generalized_force")
-        builder.BuildInto(self)
+    join = add(Multiplexer([CUBE_STATE_SIZE, 6]), "join")
+    chain = [add(MatrixGain(select), "select"),
+             add(Saturation(np.zeros(3), np.full(3, np.inf)), "relu_spin_and_force"),
+             add(MatrixGain(compare), "compare"),
+             add(Saturation(np.zeros(2), np.full(2, np.inf)), "relu_margin"),
+             add(MatrixGain(place), "place")]
+    builder.ExportInput(join.get_input_port(0), "cube_state")
+    builder.ExportInput(join.get_input_port(1), "contact_force")
+    builder.Connect(join.get_output_port(), chain[0].get_input_port())
+    for upstream, downstream in zip(chain[:-1], chain[1:], strict=True):
+        builder.Connect(upstream.get_output_port(), downstream.get_input_port())
+    builder.ExportOutput(chain[-1].get_output_port(), "generalized_force")
+    friction = builder.Build()
+    friction.set_name("spinning_friction")
+    return friction

@@ -17,7 +17,10 @@ of the state at the start of the step. That is stable here (the stiffest joint, 
 lower one, has k·h²/I ≈ 0.3 and d·h/I ≈ 0.3 at h = 4 ms, both well below 2).
 
 The diagram is made of ``MatrixGain``, ``Adder`` and ``Saturation`` systems: no Python
-runs in the simulation loop.
+runs in the simulation loop. It is a plain ``Diagram`` made by a function, not a Python
+subclass of ``Diagram``: on drake 1.51.1 a subclass built with ``BuildInto`` is never
+freed, and keeps the whole diagram it is added to alive (~2 MB a variation, measured;
+docs/rollout.md).
 """
 
 from __future__ import annotations
@@ -43,8 +46,8 @@ class TorqueLawGains:
     """Bullet's link damping as a joint damping (N·m·s/rad), added after the clips."""
 
 
-class FingerTorqueLaw(Diagram):
-    """Joint torques of the nine TriFinger motors from their targets and state.
+def MakeFingerTorqueLaw(gains: TorqueLawGains | None = None) -> Diagram:
+    """The joint torques of the nine TriFinger motors from their targets and state.
 
     .. pydrake_system::
 
@@ -56,47 +59,45 @@ class FingerTorqueLaw(Diagram):
         - torque
 
     ``joint_targets``: q* (9, rad), actuator order. ``robot_state``: [q (9); v (9)].
-    ``torque``: (9,) N·m, within ±``max_torque``; connect it to the robot's actuation
-    input.
+    ``torque``: (9,) N·m, within ±``max_torque`` plus the link drag; connect it to the
+    robot's actuation input. The diagram is named ``torque_law``.
     """
+    gains = TorqueLawGains() if gains is None else gains
+    kp = np.full(NUM_JOINTS, gains.kp)
+    kd = np.tile(gains.kd, 3)
+    kd_safety = np.tile(gains.kd_safety, 3)
+    zeros = np.zeros((NUM_JOINTS, NUM_JOINTS))
+    limit = np.full(NUM_JOINTS, gains.max_torque)
+    builder = DiagramBuilder()
 
-    def __init__(self, gains: TorqueLawGains | None = None):
-        super().__init__()
-        gains = TorqueLawGains() if gains is None else gains
-        kp = np.full(NUM_JOINTS, gains.kp)
-        kd = np.tile(gains.kd, 3)
-        kd_safety = np.tile(gains.kd_safety, 3)
-        zeros = np.zeros((NUM_JOINTS, NUM_JOINTS))
-        limit = np.full(NUM_JOINTS, gains.max_torque)
-        builder = DiagramBuilder()
+    def add(system, name):
+        system.set_name(name)
+        return builder.AddSystem(system)
 
-        def add(system, name):
-            system.set_name(name)
-            return builder.AddSystem(system)
+    target_gain = add(MatrixGain(np.diag(kp)), "kp_target")
+    state_gain = add(MatrixGain(np.hstack([-np.diag(kp), -np.diag(kd)])), "pd_state")
+    pd = add(Adder(2, NUM_JOINTS), "pd")
+    motor_clip = add(Saturation(-limit, limit), "motor_clip")
+    safety_gain = add(MatrixGain(np.hstack([zeros, -np.diag(kd_safety)])), "safety_damping")
+    braked = add(Adder(2, NUM_JOINTS), "braked")
+    output_clip = add(Saturation(-limit, limit), "output_clip")
 
-        target_gain = add(MatrixGain(np.diag(kp)), "kp_target")
-        state_gain = add(MatrixGain(np.hstack([-np.diag(kp), -np.diag(kd)])), "pd_state")
-        pd = add(Adder(2, NUM_JOINTS), "pd")
-        motor_clip = add(Saturation(-limit, limit), "motor_clip")
-        safety_gain = add(MatrixGain(np.hstack([zeros, -np.diag(kd_safety)])), "safety_damping")
-        braked = add(Adder(2, NUM_JOINTS), "braked")
-        output_clip = add(Saturation(-limit, limit), "output_clip")
-
-        builder.ExportInput(target_gain.get_input_port(), "joint_targets")
-        builder.ConnectInput(builder.ExportInput(state_gain.get_input_port(), "robot_state"),
-                             safety_gain.get_input_port())
-        builder.Connect(target_gain.get_output_port(), pd.get_input_port(0))
-        builder.Connect(state_gain.get_output_port(), pd.get_input_port(1))
-        builder.Connect(pd.get_output_port(), motor_clip.get_input_port())
-        builder.Connect(motor_clip.get_output_port(), braked.get_input_port(0))
-        builder.Connect(safety_gain.get_output_port(), braked.get_input_port(1))
-        builder.Connect(braked.get_output_port(), output_clip.get_input_port())
-        drag_gain = add(MatrixGain(np.hstack([zeros, -np.diag(np.tile(gains.link_drag, 3))])),
-                        "link_drag")
-        dragged = add(Adder(2, NUM_JOINTS), "dragged")
-        builder.ConnectInput("robot_state", drag_gain.get_input_port())
-        builder.Connect(output_clip.get_output_port(), dragged.get_input_port(0))
-        builder.Connect(drag_gain.get_output_port(), dragged.get_input_port(1))
-        builder.ExportOutput(dragged.get_output_port(), "torque")
-        builder.BuildInto(self)
-        self.gains = gains
+    builder.ExportInput(target_gain.get_input_port(), "joint_targets")
+    builder.ConnectInput(builder.ExportInput(state_gain.get_input_port(), "robot_state"),
+                         safety_gain.get_input_port())
+    builder.Connect(target_gain.get_output_port(), pd.get_input_port(0))
+    builder.Connect(state_gain.get_output_port(), pd.get_input_port(1))
+    builder.Connect(pd.get_output_port(), motor_clip.get_input_port())
+    builder.Connect(motor_clip.get_output_port(), braked.get_input_port(0))
+    builder.Connect(safety_gain.get_output_port(), braked.get_input_port(1))
+    builder.Connect(braked.get_output_port(), output_clip.get_input_port())
+    drag_gain = add(MatrixGain(np.hstack([zeros, -np.diag(np.tile(gains.link_drag, 3))])),
+                    "link_drag")
+    dragged = add(Adder(2, NUM_JOINTS), "dragged")
+    builder.ConnectInput("robot_state", drag_gain.get_input_port())
+    builder.Connect(output_clip.get_output_port(), dragged.get_input_port(0))
+    builder.Connect(drag_gain.get_output_port(), dragged.get_input_port(1))
+    builder.ExportOutput(dragged.get_output_port(), "torque")
+    law = builder.Build()
+    law.set_name("torque_law")
+    return law

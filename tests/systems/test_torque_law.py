@@ -7,11 +7,11 @@ from cc_drake import Factors
 from cc_drake.episode import FRAME_PERIOD, JOINT_HIGH, JOINT_LOW, START_POSITIONS
 from cc_drake.fidelity import load_recording
 from cc_drake.scene import Variation
-from cc_drake.systems.torque_law import FingerTorqueLaw, TorqueLawGains
+from cc_drake.systems.torque_law import MakeFingerTorqueLaw, TorqueLawGains
 
 
 def _Torque(q_target, q, v, gains=None):
-    law = FingerTorqueLaw(gains or TorqueLawGains(link_drag=(0.0, 0.0, 0.0)))
+    law = MakeFingerTorqueLaw(gains or TorqueLawGains(link_drag=(0.0, 0.0, 0.0)))
     context = law.CreateDefaultContext()
     law.GetInputPort("joint_targets").FixValue(context, np.asarray(q_target, dtype=float))
     law.GetInputPort("robot_state").FixValue(context, np.r_[q, v])

@@ -18,7 +18,7 @@ from cc_drake.viz.diagram import (
 
 SYSTEMS = {
     "plan_source": "TrajectorySource",
-    "cube_scene": "cc_drake.scene.diagram.CubeScene",
+    "cube_scene": "Diagram",
     "cube_logger": "VectorLogSink",
     "robot_logger": "VectorLogSink",
 }
@@ -34,8 +34,8 @@ WIRES = {
 INSIDE = {
     "plant": "MultibodyPlant",
     "scene_graph": "SceneGraph",
-    "torque_law": "cc_drake.systems.torque_law.FingerTorqueLaw",
-    "spinning_friction": "cc_drake.systems.table_spinning_friction.TableSpinningFriction",
+    "torque_law": "Diagram",
+    "spinning_friction": "Diagram",
 }
 
 INSIDE_WIRES = {
