@@ -11,6 +11,12 @@ the folders' results (``results.json``, or the cells' ``test_scores.json``; neve
 and links to the folders' ``plots/**/*.png`` relative to the page's folder. Folders are
 never pooled: a planner given in two folders of one question gets two column groups,
 labelled by folder.
+
+When a question has a CEM and a PPO folder, the page also links one figure per cell both
+ran, ``<page folder>/<page stem>_curves/<rq>/<cell>.png``: every folder's search curve
+(best so far, per-iteration reward) against the episodes simulated, so the planners meet
+at equal simulation budget (:func:`cc_drake.viz.plots.write_planner_curves`; read from
+the seeds' ``iterations.csv`` and ``config.yaml``, no simulation).
 """
 
 from __future__ import annotations
@@ -25,8 +31,9 @@ from typing import Any
 DESCRIPTION = (
     "Assemble the tables and plots of results folders written by 'cc-drake experiment' "
     "into one Markdown page: one section per research question, CEM and PPO side by side, "
-    "the paper's value beside ours, each folder's config in one line, and links to its "
-    "plots. The tables are regenerated from results.json / the cells."
+    "the paper's value beside ours, each folder's config in one line, links to its "
+    "plots and, per cell a CEM and a PPO folder both ran, their search curves on the same "
+    "axes (PNG beside the page). The tables are regenerated from results.json / the cells."
 )
 PLANNER_ORDER = ("cem", "ppo")
 
@@ -52,7 +59,8 @@ def run(args: argparse.Namespace) -> int:
     if not args.folders:
         raise ValueError("no results folder given: cc-drake report DIR [DIR ...] --out FILE.md")
     out = Path(args.out)
-    page = report_markdown(args.folders, out_dir=out.parent)
+    page = report_markdown(args.folders, out_dir=out.parent,
+                           curves_dir=out.parent / f"{out.stem}_curves")
     try:
         out.parent.mkdir(parents=True, exist_ok=True)
         write_text_atomic(out, page)
@@ -62,8 +70,12 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
-def report_markdown(folders: Sequence[str | os.PathLike], *, out_dir: str | os.PathLike) -> str:
+def report_markdown(folders: Sequence[str | os.PathLike], *, out_dir: str | os.PathLike,
+                    curves_dir: str | os.PathLike | None = None) -> str:
     """The report page for ``folders``, plot links relative to ``out_dir``.
+
+    curves_dir: where the CEM-and-PPO search-curve figures go (``<rq>/<cell>.png``);
+    None draws none (the page then has no such section).
 
     Raises:
         ValueError, FileNotFoundError: no folder, a folder given twice, or a folder that
@@ -82,7 +94,9 @@ def report_markdown(folders: Sequence[str | os.PathLike], *, out_dir: str | os.P
     by_rq: dict[str, list[Any]] = {}
     for result in read:
         by_rq.setdefault(result.rq, []).append(result)
-    sections = [_section(rq, by_rq[rq], Path(out_dir)) for rq in sorted(by_rq)]
+    sections = [_section(rq, by_rq[rq], Path(out_dir),
+                         None if curves_dir is None else Path(curves_dir) / rq)
+                for rq in sorted(by_rq)]
     return (
         "# Causal Curiosity on Drake: results\n\n"
         f"{len(read)} results folder(s); every table regenerated from their results by "
@@ -105,15 +119,16 @@ def _names(results: Sequence[Any]) -> dict[int, str]:
             for index, name in enumerate(names)}
 
 
-def _section(rq: str, results: Sequence[Any], out_dir: Path) -> str:
+def _section(rq: str, results: Sequence[Any], out_dir: Path, curves_dir: Path | None) -> str:
     from cc_drake.experiment.tables import columns_by_planner, render_tables
 
     results = _ordered(results)
     names = _names(results)
     planners = [result.planner for result in results]
+    suffixes = [f" ({names[index]})" if planners.count(result.planner) > 1 else ""
+                for index, result in enumerate(results)]
     columns = []
-    for index, result in enumerate(results):
-        suffix = f" ({names[index]})" if planners.count(result.planner) > 1 else ""
+    for result, suffix in zip(results, suffixes, strict=True):
         columns += columns_by_planner(result.summary(), suffix=suffix)
     tables = render_tables(rq, columns)
     demoted = "\n".join("#" + line if line.startswith("#") else line
@@ -121,7 +136,10 @@ def _section(rq: str, results: Sequence[Any], out_dir: Path) -> str:
     title, _, body = demoted.partition("\n")
     folders = "".join(f"- {config_line(result, names[i])}\n" for i, result in enumerate(results))
     plots = "".join(_plot_lines(result, names[i], out_dir) for i, result in enumerate(results))
-    return (f"{title}\n\nFolders:\n\n{folders}{body.rstrip()}\n\n"
+    labels = [result.planner.upper() + suffix for result, suffix in zip(results, suffixes,
+                                                                          strict=True)]
+    curves = "" if curves_dir is None else _curve_lines(results, labels, out_dir, curves_dir)
+    return (f"{title}\n\nFolders:\n\n{folders}{body.rstrip()}\n\n" + curves
             + (f"### Plots\n\n{plots}" if plots else ""))
 
 
@@ -159,6 +177,34 @@ def config_line(result: Any, name: str) -> str:
     cells = {row["cell"] for row in result.rows}
     parts.append(f"{len(result.rows)} finished cell × seed in {len(cells)} cells")
     return ", ".join(parts)
+
+
+def _curve_lines(results: Sequence[Any], labels: Sequence[str], out_dir: Path,
+                 curves_dir: Path) -> str:
+    """The search-curve subsection: one figure per cell a CEM and a PPO folder both ran
+    (none, and no text, for a question of one planner)."""
+    if not {"cem", "ppo"} <= {result.planner for result in results}:
+        return ""
+    from cc_drake.viz.plots import write_planner_curves
+
+    title = "### Search curves, CEM and PPO at equal simulation budget\n\n"
+    try:
+        written = write_planner_curves(
+            [(label, result.path, result.config) for label, result in zip(labels, results,
+                                                                            strict=True)],
+            curves_dir)
+    except ValueError as error:  # e.g. a config without the budget: the tables still count
+        return f"{title}Not drawn: {error}.\n\n"
+    if not written:
+        return ""
+    links = "".join(
+        f"- `{cell}`: [search curves]"
+        f"({Path(os.path.relpath(path.resolve(), out_dir.resolve())).as_posix()})\n"
+        for cell, path in written.items())
+    return (f"{title}Per cell both ran: every folder's best R so far (line) and its "
+            "per-iteration reward (markers) against the episodes simulated (one cube under "
+            "one plan, fit + eval objects), per seed and, with two seeds or more, as the "
+            f"median over the seeds both ran.\n\n{links}\n")
 
 
 def _plot_lines(result: Any, name: str, out_dir: Path) -> str:

@@ -15,6 +15,11 @@ folder (see :mod:`cc_drake.viz.results`) and writes, per cell, into
 - ``dag.{dot,svg,png}``: the scenario's causal DAG (the ``.dot`` always; the
   pictures when Graphviz is installed, else a warning).
 
+:func:`write_planner_curves` (used by ``cc-drake report``) draws several folders
+of one research question, CEM and PPO, on the same axes: per cell both ran, one PNG
+with each planner's best so far and per-iteration reward against the episodes
+simulated (:func:`episodes_per_iteration`), so equal x is equal simulation budget.
+
 A seed without the files a plot needs is left out of that plot; a plot no seed
 can feed is not written. Failed test episodes (NaN trajectories) are left out
 and counted in the panel title. Matplotlib is used through ``Figure`` objects
@@ -23,9 +28,12 @@ with the Agg canvas: no pyplot state, no display needed.
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import warnings
+from collections.abc import Mapping, Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from matplotlib.figure import Figure
@@ -213,3 +221,226 @@ def write_result_plots(result_dir: str | os.PathLike) -> list[Path]:
         if scenario is not None:
             written += write_scenario_dag(scenario, out_dir)
     return written
+
+
+PLANNER_COLOURS: tuple[str, ...] = ("#009E73", "#D55E00", "#CC79A7", "#56B4E9", "#000000")
+"""Colour of the 1st, 2nd, ... folder in a combined search-curve figure (Okabe-Ito, apart
+from the group colours; CEM folders come first in ``cc-drake report``)."""
+
+
+def _PlansPerIteration(config: Mapping[str, Any]) -> tuple[str, Any]:
+    """(its key, the plans or batch episodes one iteration evaluates, unchecked)."""
+    planner = config.get("planner")
+    if planner == "cem":
+        section = "cem" if "cem" in config else "search"
+        return f"{section}.n_plans", (config.get(section) or {}).get("n_plans")
+    if planner == "ppo":
+        return "ppo.episodes_per_update", (config.get("ppo") or {}).get("episodes_per_update")
+    raise ValueError(f"config: planner {planner!r} is neither cem nor ppo")
+
+
+def episodes_per_iteration(config: Mapping[str, Any]) -> int:
+    """Episodes (one cube simulated under one 6-knot plan) one runner iteration costs.
+
+    Every plan a planner evaluates runs on all fit and eval objects at once (CEM:
+    ``PlanObjective`` on the engine of fit + eval objects; PPO: one batch episode of
+    ``CausalCuriosityEnv`` on the same engine), so a CEM iteration costs ``cem.n_plans``
+    x objects and a PPO iteration (one update) ``ppo.episodes_per_update`` x objects.
+    Not counted, the same for every planner or outside its budget: the test episodes
+    after the search and PPO's one deterministic-policy batch episode after its last
+    update (docs/ppo.md, "Cost").
+
+    config: a results folder's ``config.yaml`` as a mapping (planner, cem / ppo, objects;
+    an older folder's ``search`` stands for ``cem``). Raises ValueError naming the
+    missing or invalid key.
+
+    >>> episodes_per_iteration({"planner": "cem", "cem": {"n_plans": 5},
+    ...                         "objects": {"fit": [10, 10], "eval": [10, 10]}})
+    200
+    """
+    key, per_iteration = _PlansPerIteration(config)
+    objects = config.get("objects") or {}
+    counts = [n for name in ("fit", "eval") for n in (objects.get(name) or [None])]
+    if not (isinstance(per_iteration, int) and per_iteration >= 1):
+        raise ValueError(f"config: {key} = {per_iteration!r} is not an integer >= 1")
+    if not all(isinstance(n, int) and n >= 1 for n in counts) or len(counts) != 4:
+        raise ValueError(f"config: objects.fit / objects.eval = {objects!r} are not two "
+                         "integers >= 1 each")
+    return per_iteration * sum(counts)
+
+
+def episodes_so_far(config: Mapping[str, Any], iteration: np.ndarray) -> np.ndarray:
+    """(I,) episodes simulated when each 0-based runner iteration ended (int64).
+
+    >>> config = {"planner": "ppo", "ppo": {"episodes_per_update": 3},
+    ...           "objects": {"fit": [2, 2], "eval": [2, 2]}}
+    >>> episodes_so_far(config, np.array([0, 1]))
+    array([24, 48])
+    """
+    iteration = np.asarray(iteration)
+    if iteration.size and not np.array_equal(iteration, np.round(iteration)):
+        raise ValueError(f"iterations {iteration!r} are not whole numbers")
+    return (iteration.astype(np.int64) + 1) * episodes_per_iteration(config)
+
+
+@dataclasses.dataclass(frozen=True)
+class SearchCurve:
+    """One planner's search on one cell and seed, on the episode axis.
+
+    label: the folder's name in the legend ("CEM", or "CEM (folder)" when a planner
+    comes in two folders). planner: "cem" or "ppo". per_iteration: what ``reward`` is,
+    for the legend. episodes, reward, best_so_far: (I,) episodes simulated at the end
+    of each iteration (:func:`episodes_so_far`), the iteration's ``best_reward`` and
+    ``best_so_far`` of ``iterations.csv`` (R = F1 + k·S on the eval objects, q_M fitted
+    on the fit objects). finished: the seed has its ``test_scores.json``. colour: its
+    lines' colour, the same for a folder in every panel.
+    """
+
+    label: str
+    planner: str
+    per_iteration: str
+    episodes: np.ndarray
+    reward: np.ndarray
+    best_so_far: np.ndarray
+    finished: bool
+    colour: str = PLANNER_COLOURS[0]
+
+
+def search_curve(run: SeedRun, config: Mapping[str, Any], *, label: str,
+                 colour: str = PLANNER_COLOURS[0]) -> SearchCurve | None:
+    """The curve of one seed's ``iterations.csv`` (None without one or without rows).
+
+    config: the run's folder's ``config.yaml`` mapping (planner, budget, objects).
+    """
+    if not run.has("iterations.csv"):
+        return None
+    columns = run.iterations()
+    if not isinstance(columns.get("iteration"), np.ndarray) or not len(columns["iteration"]):
+        return None
+    planner, plans = str(config["planner"]), _PlansPerIteration(config)[1]
+    per_iteration = (
+        f"best of the iteration's {plans} plans" if planner == "cem" else
+        f"best of the update's {plans} batch episodes (actions sampled from the policy "
+        "in training)")
+    return SearchCurve(
+        label=label, planner=planner, per_iteration=per_iteration,
+        episodes=episodes_so_far(config, columns["iteration"]),
+        reward=np.asarray(columns["best_reward"], dtype=float),
+        best_so_far=np.asarray(columns["best_so_far"], dtype=float),
+        finished=run.has("test_scores.json"), colour=colour,
+    )
+
+
+def draw_search_curves(ax, curves: Sequence[SearchCurve], *, title: str = "") -> None:
+    """One cell and seed: every planner's curve on the same axes ``ax``.
+
+    x: episodes simulated so far (equal x = equal simulation budget); y: R. A bold
+    step line per planner for its best so far, light markers for its per-iteration
+    reward (``SearchCurve.per_iteration``). The title names a folder whose seed is still
+    running (no ``test_scores.json`` yet).
+    """
+    for curve in curves:
+        ax.plot(curve.episodes, curve.best_so_far, color=curve.colour, lw=2.0,
+                drawstyle="steps-post", label=f"{curve.label}: best so far")
+        ax.plot(curve.episodes, curve.reward, color=curve.colour, ls="none", marker="o",
+                ms=3.5, alpha=0.45, label=f"{curve.label}: {curve.per_iteration}")
+    running = [curve.label for curve in curves if not curve.finished]
+    title = ", ".join([title] * bool(title) + [f"{label} still running" for label in running])
+    ax.set(xlabel="simulated episodes (cube × plan, fit + eval objects)",
+           ylabel="reward R = F1 + k·S (eval objects)", title=title)
+    ax.set_xlim(left=0)
+    ax.grid(alpha=0.3)
+
+
+def _MedianPanel(ax, by_seed: Mapping[int, Sequence[SearchCurve]]) -> None:
+    """Each seed's best so far thin, the median over seeds bold, per folder label.
+
+    The median runs over the iterations every seed has (an unfinished seed shortens it).
+    """
+    by_label: dict[str, list[SearchCurve]] = {}
+    for curves in by_seed.values():
+        for curve in curves:
+            by_label.setdefault(curve.label, []).append(curve)
+    for label, curves in by_label.items():
+        for curve in curves:
+            ax.plot(curve.episodes, curve.best_so_far, color=curve.colour, lw=0.8,
+                    alpha=0.5, drawstyle="steps-post")
+        length = min(len(curve.episodes) for curve in curves)
+        median = np.median([curve.best_so_far[:length] for curve in curves], axis=0)
+        ax.plot(curves[0].episodes[:length], median, color=curves[0].colour, lw=2.5,
+                drawstyle="steps-post", label=f"{label}: median over {len(curves)} seeds")
+    ax.set(xlabel="simulated episodes (cube × plan, fit + eval objects)",
+           ylabel="best so far R", title="all seeds: best so far (thin: each seed)")
+    ax.set_xlim(left=0)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower right", fontsize=7)
+
+
+def plot_cell_curves(cell: str, by_seed: Mapping[int, Sequence[SearchCurve]],
+                     path: Path) -> Path:
+    """One cell's figure (PNG, 120 dpi): the planners' searches at equal simulation budget.
+
+    With two seeds or more the first panel shows every seed's best so far (thin) and
+    the median over seeds (bold), per planner folder; then one panel per seed
+    (:func:`draw_search_curves`). by_seed: seed -> its curves, one per folder.
+    """
+    seeds = sorted(by_seed)
+    summary = len(seeds) > 1
+    figure, axes = _Panels(len(seeds) + summary, height=3.6)
+    if summary:
+        _MedianPanel(axes[0], {seed: by_seed[seed] for seed in seeds})
+    seed_axes = axes[1:] if summary else axes
+    for ax, seed in zip(seed_axes, seeds, strict=True):
+        draw_search_curves(ax, by_seed[seed], title=f"seed {seed}")
+    legend: dict[str, Any] = {}
+    for ax in seed_axes:
+        for handle, label in zip(*ax.get_legend_handles_labels(), strict=True):
+            legend.setdefault(label, handle)
+    figure.legend(list(legend.values()), list(legend), loc="outside lower center",
+                  ncols=1 + summary, fontsize=8, frameon=False)
+    figure.suptitle(f"Search curves at equal simulation budget: {cell}")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    figure.savefig(path, dpi=120, bbox_inches="tight")
+    return path
+
+
+def paired_search_curves(
+    folders: Sequence[tuple[str, str | os.PathLike, Mapping[str, Any]]],
+) -> dict[str, dict[int, list[SearchCurve]]]:
+    """cell -> seed -> one curve per folder, for the seeds a CEM and a PPO folder both ran.
+
+    folders: ``(label, results folder, its config.yaml mapping)`` each. Cells pair by
+    their folder under ``cells/`` and seeds by ``seed_<k>``; a seed counts once its
+    ``iterations.csv`` has a row. A cell with no such seed is left out. Raises
+    ValueError naming the folder whose config does not give its budget.
+    """
+    found: dict[str, dict[int, list[SearchCurve]]] = {}
+    for index, (label, folder, config) in enumerate(folders):
+        colour = PLANNER_COLOURS[index % len(PLANNER_COLOURS)]
+        try:
+            runs = find_runs(folder)
+        except FileNotFoundError:  # no cells/<cell>/seed_<k> yet: nothing to pair
+            runs = []
+        for run in runs:
+            try:
+                curve = search_curve(run, config, label=label, colour=colour)
+            except ValueError as error:
+                raise ValueError(f"{folder}: {error}") from None
+            if curve is not None:
+                found.setdefault(run.cell, {}).setdefault(run.seed, []).append(curve)
+    paired: dict[str, dict[int, list[SearchCurve]]] = {}
+    for cell, by_seed in found.items():
+        seeds = {seed: curves for seed, curves in by_seed.items()
+                 if {"cem", "ppo"} <= {curve.planner for curve in curves}}
+        if seeds:
+            paired[cell] = seeds
+    return paired
+
+
+def write_planner_curves(
+    folders: Sequence[tuple[str, str | os.PathLike, Mapping[str, Any]]], out_dir: Path,
+) -> dict[str, Path]:
+    """``out_dir/<cell>.png`` per cell a CEM and a PPO folder both ran (see
+    :func:`paired_search_curves`, :func:`plot_cell_curves`); returns cell -> file."""
+    return {cell: plot_cell_curves(cell, by_seed, Path(out_dir) / f"{cell}.png")
+            for cell, by_seed in sorted(paired_search_curves(folders).items())}

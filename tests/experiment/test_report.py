@@ -3,10 +3,16 @@
 import os
 from pathlib import Path
 
+import numpy as np
 import pytest
+import yaml
 from test_tables import FACTORS, line_of, positions, write_results_folder
 
 from cc_drake.cli import main
+from cc_drake.experiment.checkpoint import CheckpointStore
+from cc_drake.experiment.config import resolve_config
+from cc_drake.experiment.protocol import IterationRow
+from cc_drake.viz.plots import episodes_so_far
 
 RQ1_CELLS = {f"rq1/{f}": s for f, s in zip(FACTORS, (0.95, 0.85, 0.75, 0.65, 0.55), strict=True)}
 
@@ -94,3 +100,71 @@ def test_bad_folders_are_exit_code_2_naming_the_path(tmp_path, rq1_folders, caps
                  "--out", out]) == 2
     assert "given twice" in capsys.readouterr().err
     assert not Path(out).exists()
+
+
+def write_search(folder, *, planner, cells_seeds):
+    """The runner's config.yaml (2 plans x 3 iterations, 2 + 2 fit and eval objects) and
+    iterations.csv (through its checkpoint store) for ``{cell folder: [seed, ...]}``:
+    CEM 3 iterations, PPO 2 updates, rewards rising with the iteration."""
+    config = resolve_config(rq="rq1", planner=planner, profile="quick", seeds=2, n_plans=2,
+                            n_iterations=3, objects=2)
+    (folder / "config.yaml").write_text(config.to_yaml())
+    count = 3 if planner == "cem" else 2
+    for cell, seeds in cells_seeds.items():
+        for seed in seeds:
+            store = CheckpointStore(folder / "cells" / cell / f"seed_{seed}",
+                                    identity={"cell": cell, "seed": seed, "planner": planner})
+            for iteration, reward in enumerate(np.linspace(0.9, 1.05, count) - 0.01 * seed):
+                store.save({planner: {}}, IterationRow(
+                    iteration=iteration, best_reward=reward, mean_reward=reward - 0.2,
+                    elite_rewards=(reward,) * (planner == "cem"), f1=1.0,
+                    silhouette=10 * (reward - 1), best_so_far=reward, n_failed=0, seconds=1.0))
+    return yaml.safe_load((folder / "config.yaml").read_text())
+
+
+def test_cells_both_planners_ran_get_one_curve_figure_linked_in_their_section(
+        tmp_path, rq1_folders):
+    cem, ppo = rq1_folders
+    cem_config = write_search(cem, planner="cem", cells_seeds={
+        name: [0, 1] for name in ("rq1_mass", "rq1_size", "rq1_gravity")})
+    ppo_config = write_search(ppo, planner="ppo",
+                              cells_seeds={"rq1_mass": [0, 1], "rq1_size": [1]})
+    # the x axis: episodes when each iteration ended, 2 plans (CEM) or 3 batch episodes
+    # (PPO's update) x 8 fit + eval objects: the budgets meet at 48
+    np.testing.assert_array_equal(episodes_so_far(cem_config, np.arange(3)), [16, 32, 48])
+    np.testing.assert_array_equal(episodes_so_far(ppo_config, np.arange(2)), [24, 48])
+    out, page = report(tmp_path, ppo, cem)
+    curves = out.parent / "report_curves" / "rq1"
+    assert sorted(p.name for p in curves.rglob("*") if p.is_file()) == [
+        "rq1_mass.png", "rq1_size.png"]  # gravity: CEM only
+    section = page.partition("### Search curves, CEM and PPO at equal simulation budget")[2]
+    assert section and section.index("- `rq1_mass`") < section.index("### Plots")
+    for cell in ("rq1_mass", "rq1_size"):
+        link = line_of(page, f"- `{cell}`: [search curves](")
+        assert link == f"- `{cell}`: [search curves](report_curves/rq1/{cell}.png)"
+        png = out.parent / link.partition("(")[2].rstrip(")")
+        assert png.resolve() == (curves / f"{cell}.png").resolve()
+        assert png.read_bytes().startswith(b"\x89PNG\r\n\x1a\n") and png.stat().st_size > 10_000
+    assert "rq1_gravity`: [search curves]" not in page
+
+
+def test_folders_of_one_planner_get_no_curves(tmp_path, rq1_folders):
+    cem, ppo = rq1_folders
+    write_search(cem, planner="cem", cells_seeds={"rq1_mass": [0]})
+    out, page = report(tmp_path, cem)
+    assert "Search curves" not in page and not (out.parent / "report_curves").exists()
+    _, both = report(tmp_path, cem, ppo)  # PPO without iterations.csv: nothing to pair
+    assert "Search curves" not in both and not (out.parent / "report_curves").exists()
+
+
+def test_a_folder_without_its_budget_gets_a_note_not_a_failed_report(tmp_path, rq1_folders):
+    cem, ppo = rq1_folders
+    write_search(cem, planner="cem", cells_seeds={"rq1_mass": [0]})
+    write_search(ppo, planner="ppo", cells_seeds={"rq1_mass": [0]})
+    config = yaml.safe_load((ppo / "config.yaml").read_text())
+    del config["ppo"]["episodes_per_update"]
+    (ppo / "config.yaml").write_text(yaml.safe_dump(config))
+    out, page = report(tmp_path, cem, ppo)
+    assert line_of(page, "Not drawn: ") == (
+        f"Not drawn: {ppo}: config: ppo.episodes_per_update = None is not an integer >= 1.")
+    assert "| Mass |" in page and not (out.parent / "report_curves").exists()
