@@ -1,0 +1,68 @@
+"""Copy the light files of results folders into docs/results/ (what the docs link to).
+
+    python experiments/publish_results.py results/rq1_cem_default results/rq1_ppo_default
+    python experiments/publish_results.py results/rq4_cem_default --dest docs/results
+
+A results folder of ``cc-drake experiment`` holds large arrays (test trajectories,
+checkpoints, PPO snapshots) beside the few files a reader of the docs needs. This keeps
+those: the folder's config.yaml, versions.json, results.*, summary.csv, table.md; per
+cell and seed scenario.yaml, iterations.csv, test_scores.json, best_plan.npy (and PPO's
+learning_curve.csv, ppo_updates.csv); the plots' xy_paths.png and search_curve.png.
+``cc-drake report`` reads the copy as it reads the original (the tables are rebuilt from
+test_scores.json). An existing copy is replaced.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+import sys
+from pathlib import Path
+
+TOP_FILES = ("config.yaml", "versions.json", "results.json", "results.csv", "summary.csv",
+             "table.md")
+SEED_FILES = ("scenario.yaml", "iterations.csv", "test_scores.json", "best_plan.npy",
+              "learning_curve.csv", "ppo_updates.csv")
+PLOT_FILES = ("xy_paths.png", "search_curve.png")
+
+
+def light_files(folder: Path) -> list[Path]:
+    """The files of ``folder`` to publish, relative to it (a results folder or ValueError)."""
+    if not (folder / "config.yaml").is_file() or not (folder / "cells").is_dir():
+        raise ValueError(f"{folder} is not a results folder of cc-drake experiment "
+                         "(no config.yaml or cells/)")
+    chosen = [folder / name for name in TOP_FILES if (folder / name).is_file()]
+    chosen += [path for name in SEED_FILES for path in folder.glob(f"cells/*/seed_*/{name}")]
+    chosen += [path for name in PLOT_FILES for path in folder.glob(f"plots/**/{name}")]
+    return sorted(path.relative_to(folder) for path in chosen)
+
+
+def publish(folder: Path, dest: Path) -> Path:
+    """Copy ``folder``'s light files to ``dest/<folder name>``; returns that folder."""
+    files = light_files(folder)
+    target = dest / folder.name
+    if target.exists():
+        shutil.rmtree(target)
+    for relative in files:
+        (target / relative).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(folder / relative, target / relative)
+    return target
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("folders", nargs="+", type=Path, metavar="DIR")
+    parser.add_argument("--dest", type=Path, default=Path("docs/results"))
+    args = parser.parse_args(argv)
+    try:
+        for folder in args.folders:
+            target = publish(folder, args.dest)
+            print(f"{folder} -> {target} ({len(light_files(target))} files)")
+    except ValueError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
