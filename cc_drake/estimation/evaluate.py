@@ -195,6 +195,7 @@ def _node_accuracy(tree, values, trajectories, failures) -> list[dict[str, Any]]
                 assignment=rule)
             halves = np.array([d.half for d in decided])
             row[rule] = float(np.mean(halves == truth)) if inside.size else float("nan")
+        row["auto_rule"] = tree.nodes[node].classifier.auto_rule
         moved = trajectories[index][inside][:, -1, :2] - trajectories[index][inside][:, 0, :2]
         row["median_displacement_mm"] = (float(np.nanmedian(np.linalg.norm(moved, axis=1)))
                                          * 1000.0 if inside.size else float("nan"))
@@ -275,9 +276,15 @@ def _table(tree, rows, *, cubes, ranges, build, nodes) -> str:
               "|---|---|---|" + "---|" * len(ASSIGNMENTS) + "---|"]
     for n in nodes:
         lines.append(f"| {n['node']} | [{n['interval'][0]:.4g}, {n['interval'][1]:.4g}] | "
-                     f"{n['cubes']} | " + " | ".join(f"{n[r]:.2f}" for r in ASSIGNMENTS)
+                     f"{n['cubes']} | " + " | ".join(_accuracy_cell(n, r) for r in ASSIGNMENTS)
                      + f" | {n['median_displacement_mm']:.1f} |")
     return "\n".join(lines) + "\n"
+
+
+def _accuracy_cell(node: dict, rule: str) -> str:
+    """A per-node table cell: the rule's accuracy ("auto" with the rule it chose)."""
+    text = f"{node[rule]:.2f}"
+    return f"{text} ({node['auto_rule']})" if rule == "auto" and "auto_rule" in node else text
 
 
 def _write_per_cube_csv(out: Path, per_cube: dict) -> None:

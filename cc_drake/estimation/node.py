@@ -22,7 +22,14 @@ goes to the half at the smaller soft-DTW divergence D, by one of three rules
   midpoint on each side, and the threshold is the line at the midpoint; s above it
   (on half 1's side) means half 1. Exact where the contrast is locally linear in the
   value (the synthetic simulator); on the real scene, where a push moves light cubes
-  by 100+ mm, it is not, and "nearest" does better (docs/estimation.md).
+  by 100+ mm, it need not be (docs/estimation.md).
+- ``"auto"``: per node, the one of the three with the highest leave-one-out accuracy
+  on the node's own references (ties: threshold, nearest, medoids; the calibrated
+  boundary is placed at the midpoint, nearest's only between the references nearest
+  it, and with ~20 references a half both are often perfect): each reference in turn is
+  left out, the rule is refitted on the others (the medoids re-searched, the threshold
+  re-calibrated, from the references' divergence matrix, so no episode is added) and
+  assigns it. Only the build's data choose the rule, never a cube being estimated.
 
 The decision's confidence is the divergence margin
 
@@ -41,13 +48,16 @@ import numpy as np
 
 from cc_drake.scoring import (
     KMedoidsClustering,
+    best_medoid_pair,
     divergence_from_soft_dtw,
     map_clusters_to_groups,
     self_soft_dtw,
     soft_dtw_matrix,
 )
 
-ASSIGNMENTS = ("nearest", "threshold", "medoids")
+ASSIGNMENTS = ("nearest", "threshold", "medoids", "auto")
+RULES = ("threshold", "nearest", "medoids")
+"""The rules "auto" chooses from, in its tie order."""
 
 __all__ = ["ASSIGNMENTS", "Decision", "NodeClassifier", "child_id", "node_depth", "node_ids", "split"]
 
@@ -118,7 +128,8 @@ class NodeClassifier:
     medoids' own); scorer: the :class:`cc_drake.scoring.Scorer` of the
     search (its γ, resolution and downsampling). Failed (NaN) references are left out;
     with fewer than two left, or all alike, the node is ``degenerate`` (every decision a
-    tie, margin 0) and says why.
+    tie, margin 0) and says why. ``rule_accuracy``: the leave-one-out accuracy of each
+    rule on the references; ``auto_rule``: the rule "auto" applies.
     """
 
     def __init__(self, references, labels, *, scorer, values=None, split_value=None):
@@ -144,6 +155,8 @@ class NodeClassifier:
             self.cluster_to_group = np.array([0, 1])
             self.reference_accuracy = float("nan")
             self.threshold = 0.0
+            self.rule_accuracy = {rule: float("nan") for rule in RULES}
+            self.auto_rule = RULES[0]
             return
         q = KMedoidsClustering(gamma=scorer.gamma).fit(prepared)
         self.cluster_to_group = map_clusters_to_groups(q.labels_, labels[usable])
@@ -154,31 +167,20 @@ class NodeClassifier:
         self.reference_accuracy = float(np.mean(self.cluster_to_group[q.labels_]
                                                 == labels[usable]))
         self.threshold = 0.0
+        calibration = None
         if values is not None and split_value is not None:
-            self.threshold = self._calibrate(np.asarray(values, float)[usable],
-                                             float(split_value))
-
-    def _calibrate(self, values: np.ndarray, mid: float) -> float:
-        """The contrast D0 - D1 at the midpoint, from a line through the references
-        nearest the boundary (3 per side); 0 if a side has fewer than 1."""
-        divergence = self.divergences(self.references, "medoids", prepared=True)
-        contrast = divergence[:, 0] - divergence[:, 1]
-        labels = self.labels[self.usable]
-        low_side, high_side = values[labels == 0], values[labels == 1]
-        if low_side.size == 0 or high_side.size == 0:
-            return 0.0
-        chosen = np.concatenate([np.flatnonzero(labels == half)[np.argsort(
-            np.abs(values[labels == half] - mid))[:3]] for half in (0, 1)])
-        slope, intercept = np.polyfit(values[chosen], contrast[chosen], 1)
-        return float(slope * mid + intercept)
+            calibration = (np.asarray(values, float)[usable], float(split_value))
+            contrast = np.subtract(*self.divergences(prepared, "medoids", prepared=True).T)
+            self.threshold = _line_threshold(*calibration, labels[usable], contrast)
+        self.rule_accuracy = _leave_one_out(q.divergence_, labels[usable], calibration)
+        self.auto_rule = max(RULES, key=lambda rule: (self.rule_accuracy[rule],
+                                                      -RULES.index(rule)))
 
     def divergences(self, trajectories, assignment: str = "nearest", *,
                     prepared: bool = False) -> np.ndarray:
         """(M, 2) divergence (m²) of each trajectory (M, T, 3) to half 0 and half 1: to
         the medoids ("threshold", "medoids") or to the nearest reference ("nearest")."""
-        if assignment not in ASSIGNMENTS:
-            raise ValueError(f"assignment {assignment!r} is unknown; choose one of "
-                             f"{', '.join(ASSIGNMENTS)}")
+        assignment = self.rule(assignment)
         x = trajectories if prepared else self.scorer.prepare(trajectories)
         if self.degenerate is not None:
             return np.zeros((x.shape[0], 2))
@@ -196,6 +198,13 @@ class NodeClassifier:
         return np.stack([to_references[:, labels == half].min(axis=1, initial=np.inf)
                          for half in (0, 1)], axis=1)
 
+    def rule(self, assignment: str) -> str:
+        """The rule ``assignment`` applies here: itself, or for "auto" ``auto_rule``."""
+        if assignment not in ASSIGNMENTS:
+            raise ValueError(f"assignment {assignment!r} is unknown; choose one of "
+                             f"{', '.join(ASSIGNMENTS)}")
+        return self.auto_rule if assignment == "auto" else assignment
+
     def decide(self, node: str, trajectories, failures=None, *,
                assignment: str = "nearest") -> list[Decision]:
         """One :class:`Decision` per trajectory (M, T, 3); ties go to half 0.
@@ -210,7 +219,7 @@ class NodeClassifier:
         divergence = np.full((len(trajectories), 2), np.nan)
         if any(good):
             divergence[good] = self.divergences(trajectories[good], assignment)
-        threshold = self.threshold if assignment == "threshold" else 0.0
+        threshold = self.threshold if self.rule(assignment) == "threshold" else 0.0
         decisions = []
         for row, ok, failure in zip(divergence, good, failures, strict=True):
             if not ok:
@@ -223,3 +232,50 @@ class NodeClassifier:
             margin = min(1.0, abs(contrast) / total) if 0.0 < total < np.inf else 0.0
             decisions.append(Decision(node, half, margin, (float(row[0]), float(row[1]))))
         return decisions
+
+
+def _line_threshold(values, mid: float, labels, contrast) -> float:
+    """The contrast D0 - D1 at the midpoint ``mid``, from a line through the references
+    nearest it (3 per side; values, labels, contrast (N,)); 0 if a side has none."""
+    if not np.any(labels == 0) or not np.any(labels == 1):
+        return 0.0
+    chosen = np.concatenate([np.flatnonzero(labels == half)[np.argsort(
+        np.abs(values[labels == half] - mid))[:3]] for half in (0, 1)])
+    if np.unique(values[chosen]).size < 2:
+        return 0.0
+    slope, intercept = np.polyfit(values[chosen], contrast[chosen], 1)
+    return float(slope * mid + intercept)
+
+
+def _leave_one_out(divergence, labels, calibration) -> dict[str, float]:
+    """Leave-one-out accuracy of each rule of :data:`RULES` on the references.
+
+    divergence: (N, N) soft-DTW divergence between the references (zero diagonal);
+    labels: (N,) their halves; calibration: (values (N,), midpoint) for "threshold", or
+    None (its threshold is then 0: the medoids' rule). Per left-out reference: nearest
+    = its nearest other reference's half; medoids = the two medoids re-searched on the
+    others, named by their labels; threshold = those medoids with the line re-fitted.
+    """
+    n = labels.size
+    hits = dict.fromkeys(RULES, 0)
+    for i in range(n):
+        keep = np.arange(n) != i
+        rest, to_rest = labels[keep], divergence[i, keep]
+        if rest.min() == rest.max():
+            continue  # one half left: no rule can be refitted; every rule misses
+        nearest = [to_rest[rest == half].min() for half in (0, 1)]
+        hits["nearest"] += int(nearest[0] > nearest[1]) == labels[i]
+        among = divergence[np.ix_(keep, keep)]
+        a, b = best_medoid_pair(among)
+        clusters = (among[:, b] < among[:, a]).astype(np.int64)
+        clusters[[a, b]] = [0, 1]
+        medoids = np.array([a, b])[np.argsort(map_clusters_to_groups(clusters, rest))]
+        contrast = float(to_rest[medoids[0]] - to_rest[medoids[1]])
+        hits["medoids"] += int(contrast > 0.0) == labels[i]
+        threshold = 0.0
+        if calibration is not None:
+            values, mid = calibration
+            threshold = _line_threshold(values[keep], mid, rest,
+                                        among[:, medoids[0]] - among[:, medoids[1]])
+        hits["threshold"] += int(contrast - threshold > 0.0) == labels[i]
+    return {rule: hits[rule] / n for rule in RULES}

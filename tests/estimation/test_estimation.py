@@ -53,6 +53,35 @@ def test_tree_recovers_every_leaf_at_depth_3(built):
         assert estimate.interval[1] - estimate.interval[0] == pytest.approx(0.49 / 8)
 
 
+def test_auto_rule_is_chosen_on_the_references_and_recovers_the_leaves(built):
+    """On the synthetic simulator the contrast is linear, so the calibrated threshold is
+    exact: leave-one-out on the references must rank it at least as high as nearest,
+    and "auto" then recovers the values a quarter width inside every leaf."""
+    tree, engines = built
+    for node in tree.nodes.values():
+        accuracy = node.classifier.rule_accuracy
+        assert set(accuracy) == {"nearest", "threshold", "medoids"}
+        assert accuracy[node.classifier.auto_rule] == max(accuracy.values())
+        assert accuracy["threshold"] >= accuracy["nearest"]
+    for value in _test_values(tree):
+        estimate = tree.estimate(Factors(mass=value), engines=engines, assignment="auto")
+        assert estimate.interval[0] <= value <= estimate.interval[1], (value, estimate)
+
+
+def test_leave_one_out_counts_each_rule_by_hand():
+    """Four references at 0, 1.9, 2, 3 (halves 0 0 1 1), divergence = squared distance.
+    Nearest: left out, 1.9 is nearest to 2 (half 1) and 2 to 1.9 (half 0): two misses,
+    0 and 3 hit. Without a calibration the threshold rule is the medoids' rule."""
+    from cc_drake.estimation.node import _leave_one_out
+
+    position = np.array([0.0, 1.9, 2.0, 3.0])
+    divergence = (position[:, None] - position[None, :]) ** 2
+    labels = np.array([0, 0, 1, 1])
+    accuracy = _leave_one_out(divergence, labels, None)
+    assert accuracy["nearest"] == pytest.approx(0.5)  # 0 and 3 hit; 1 and 2 miss
+    assert accuracy["medoids"] == accuracy["threshold"]  # no calibration: threshold 0
+
+
 def test_early_stop_gives_the_coarser_interval(built):
     tree, engines = built
     full = tree.estimate(Factors(mass=0.3), engines=engines)
