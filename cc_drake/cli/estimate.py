@@ -57,9 +57,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     build.add_argument("--nuisance", action="store_true",
                        help="draw the other factors from their full ranges (RQ4's pairs: "
                        "not gravity for mass, not mass for gravity)")
-    build.add_argument("--assignment", default="nearest",
-                       help="node rule: nearest (default), threshold, medoids or auto (per node the "
-                       "rule with the best leave-one-out accuracy on its references)")
+    build.add_argument("--assignment", default="auto",
+                       help="node rule: auto (default: per node the rule with the best "
+                       "leave-one-out accuracy on its references), nearest, threshold or "
+                       "medoids")
     build.add_argument("--seed", type=int, default=0)
     build.add_argument("--out", type=Path, required=True, help="the tree folder")
     _execution_options(build)

@@ -114,7 +114,8 @@ class TreeConfig:
     objects per half the node's plan is run on after the search, added to its
     references (0: only the search's objects). seed: the build's
     seed (node seeds derive from it and the node's id). assignment: how a node assigns
-    a new trajectory, "nearest", "threshold" or "medoids" (see :mod:`cc_drake.estimation.node`).
+    a new trajectory, "auto" (the default), "nearest", "threshold" or "medoids" (see
+    :mod:`cc_drake.estimation.node`).
     """
 
     factor: str = "mass"
@@ -126,7 +127,7 @@ class TreeConfig:
     objects: int = 5
     references: int = 10
     seed: int = 0
-    assignment: str = "nearest"
+    assignment: str = "auto"
     search: CEMConfig = field(default_factory=CEMConfig)
     scorer: ScorerConfig = field(default_factory=ScorerConfig)
 
@@ -193,7 +194,7 @@ def resolve_tree_config(
     interval: tuple[float, float] | None = None,
     gap: float = 0.0,
     seed: int = 0,
-    assignment: str = "nearest",
+    assignment: str = "auto",
     n_iterations: int | None = None,
     n_plans: int | None = None,
     objects: int | None = None,

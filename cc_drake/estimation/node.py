@@ -12,7 +12,7 @@ goes to the half at the smaller soft-DTW divergence D, by one of three rules
   the halves by the labels (:func:`map_clusters_to_groups`); D to a half = D to its
   medoid. The paper's q_M; its boundary falls where the two medoids are equidistant,
   which need not be the node's midpoint.
-- ``"nearest"`` (default): D to a half = D to the nearest reference of that half (1-nearest
+- ``"nearest"``: D to a half = D to the nearest reference of that half (1-nearest
   neighbour on the labelled references): the boundary follows the references, so it
   sits at the midpoint up to the gap between the references nearest to it (random
   draws leave gaps of a few % of the width).
@@ -23,7 +23,7 @@ goes to the half at the smaller soft-DTW divergence D, by one of three rules
   (on half 1's side) means half 1. Exact where the contrast is locally linear in the
   value (the synthetic simulator); on the real scene, where a push moves light cubes
   by 100+ mm, it need not be (docs/estimation.md).
-- ``"auto"``: per node, the one of the three with the highest leave-one-out accuracy
+- ``"auto"`` (the default): per node, the one of the three with the highest leave-one-out accuracy
   on the node's own references (ties: threshold, nearest, medoids; the calibrated
   boundary is placed at the midpoint, nearest's only between the references nearest
   it, and with ~20 references a half both are often perfect): each reference in turn is

@@ -22,8 +22,10 @@ __all__ = ["write_evaluation_plots"]
 
 def _panels(tree, per_cube) -> list[tuple[str, np.ndarray, np.ndarray]]:
     panels = []
-    for rule in ("nearest", "threshold", "medoids"):
-        entry = per_cube[f"tree_{rule}_d{tree.depth}"]
+    for rule in ("auto", "nearest", "threshold", "medoids"):
+        entry = per_cube.get(f"tree_{rule}_d{tree.depth}")
+        if entry is None:  # an evaluation made before the rule existed
+            continue
         panels.append((f"tree ({rule}), depth {tree.depth}", np.array(entry["low"]),
                        np.array(entry["high"])))
     for key in ("sbi_0", "sbi_1"):

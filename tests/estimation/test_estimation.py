@@ -37,7 +37,7 @@ def _test_values(tree):
 
 def test_tree_recovers_every_leaf_at_depth_3(built):
     """The calibrated rule recovers values a quarter width from a leaf's ends; the
-    nearest-reference rule (the default) at least every leaf's midpoint: its boundary is
+    nearest-reference rule at least every leaf's midpoint: its boundary is
     off by the gap between the references nearest a split."""
     tree, engines = built
     assert tree.depth == 3 and sorted(tree.nodes) == sorted(node_ids(3))
