@@ -31,7 +31,7 @@ from typing import Any
 import numpy as np
 
 from cc_drake.estimation.config import default_nuisance
-from cc_drake.estimation.node import ASSIGNMENTS, node_ids
+from cc_drake.estimation.node import ASSIGNMENTS, RULES, node_ids
 from cc_drake.estimation.tree import PlanTree, rollout_engines
 from cc_drake.experiment.config import derived_seeds
 from cc_drake.experiment.files import read_json, write_json_atomic, write_text_atomic
@@ -97,8 +97,9 @@ def evaluate_tree(*, directory, cubes: int = 50, nuisance: bool = False,
         plans = np.concatenate([plans, random_plan(seed)[None]])
     trajectories, failures = _heldout_episodes(out, objects, plans, engines, quiet)
     values = objects.values()[:, FACTOR_NAMES.index(tree.factor)]
-    per_cube, rows = _tree_rows(tree, values, trajectories, failures)
-    nodes = _node_accuracy(tree, values, trajectories, failures)
+    decisions = _decisions(tree, trajectories, failures)
+    per_cube, rows = _tree_rows(tree, values, decisions)
+    nodes = _node_accuracy(tree, values, trajectories, decisions)
     build = read_json(Path(directory) / "build.json", what="build summary")
     if baseline == "sbi":
         rows += _sbi_rows(tree, out, values, trajectories[[0, -1]], ranges, build["episodes"],
@@ -158,17 +159,29 @@ def _heldout_episodes(out, objects, plans, engines, quiet):
         return _simulate(out / "heldout.npz", objects.factors, plans, engines, bar)
 
 
-def _tree_rows(tree, values, trajectories, failures):
-    """Per-cube estimates of every depth and rule; one table row per rule and depth."""
+def _decisions(tree, trajectories, failures) -> dict[str, dict[str, list]]:
+    """rule -> node -> the node's :class:`Decision` on every cube (its plan's episodes).
+
+    Each rule of :data:`RULES` decides once; "auto" reuses, per node, the decisions of
+    the rule that node chose.
+    """
     ids = node_ids(tree.depth)
+    decisions = {rule: {node: tree.nodes[node].classifier.decide(
+        node, trajectories[i], failures[i], assignment=rule) for i, node in enumerate(ids)}
+        for rule in RULES}
+    decisions["auto"] = {node: decisions[tree.nodes[node].classifier.auto_rule][node]
+                         for node in ids}
+    return decisions
+
+
+def _tree_rows(tree, values, decisions):
+    """Per-cube estimates of every depth and rule; one table row per rule and depth."""
     per_cube: dict[str, Any] = {"value": values.tolist()}
     rows = []
     for rule in ASSIGNMENTS:
-        decisions = {node: tree.nodes[node].classifier.decide(
-            node, trajectories[i], failures[i], assignment=rule) for i, node in enumerate(ids)}
         for depth in range(1, tree.depth + 1):
-            estimates = [tree.descend(lambda node, c=c, table=decisions: table[node][c], depth=depth)
-                         for c in range(len(values))]
+            estimates = [tree.descend(lambda node, c=c, table=decisions[rule]: table[node][c],
+                                      depth=depth) for c in range(len(values))]
             low = np.array([e.interval[0] for e in estimates])
             high = np.array([e.interval[1] for e in estimates])
             key = f"tree_{rule}_d{depth}"
@@ -180,7 +193,7 @@ def _tree_rows(tree, values, trajectories, failures):
     return per_cube, rows
 
 
-def _node_accuracy(tree, values, trajectories, failures) -> list[dict[str, Any]]:
+def _node_accuracy(tree, values, trajectories, decisions) -> list[dict[str, Any]]:
     """Per node: how often it sends a held-out cube of its interval to the right half
     (each rule), and the cubes' median xy displacement under its plan (mm)."""
     out = []
@@ -190,10 +203,7 @@ def _node_accuracy(tree, values, trajectories, failures) -> list[dict[str, Any]]
         truth = (values[inside] > 0.5 * (low + high)).astype(int)
         row = {"node": node, "interval": [low, high], "cubes": int(inside.size)}
         for rule in ASSIGNMENTS:
-            decided = tree.nodes[node].classifier.decide(
-                node, trajectories[index][inside], [failures[index][c] for c in inside],
-                assignment=rule)
-            halves = np.array([d.half for d in decided])
+            halves = np.array([decisions[rule][node][c].half for c in inside])
             row[rule] = float(np.mean(halves == truth)) if inside.size else float("nan")
         row["auto_rule"] = tree.nodes[node].classifier.auto_rule
         moved = trajectories[index][inside][:, -1, :2] - trajectories[index][inside][:, 0, :2]

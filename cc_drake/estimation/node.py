@@ -170,7 +170,9 @@ class NodeClassifier:
         calibration = None
         if values is not None and split_value is not None:
             calibration = (np.asarray(values, float)[usable], float(split_value))
-            contrast = np.subtract(*self.divergences(prepared, "medoids", prepared=True).T)
+            # The references' divergence to the two medoids: columns of q's matrix.
+            medoid_0, medoid_1 = q.medoid_indices_[order]
+            contrast = q.divergence_[:, medoid_0] - q.divergence_[:, medoid_1]
             self.threshold = _line_threshold(*calibration, labels[usable], contrast)
         self.rule_accuracy = _leave_one_out(q.divergence_, labels[usable], calibration)
         self.auto_rule = max(RULES, key=lambda rule: (self.rule_accuracy[rule],
