@@ -35,7 +35,6 @@ DESCRIPTION = (
     "plots and, per cell a CEM and a PPO folder both ran, their search curves on the same "
     "axes (PNG beside the page). The tables are regenerated from results.json / the cells."
 )
-PLANNER_ORDER = ("cem", "ppo")
 
 
 def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -105,6 +104,8 @@ def report_markdown(folders: Sequence[str | os.PathLike], *, out_dir: str | os.P
 
 
 def _ordered(results: Sequence[Any]) -> list[Any]:
+    from cc_drake.experiment.tables import PLANNER_ORDER
+
     def key(result) -> int:
         planner = result.planner
         return PLANNER_ORDER.index(planner) if planner in PLANNER_ORDER else len(PLANNER_ORDER)
