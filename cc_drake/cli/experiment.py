@@ -63,6 +63,12 @@ def add_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--out", type=Path, default=None,
                         help="results folder (default: results/<rq>_<planner>_<profile>"
                         "[_<factor>])")
+    parser.add_argument("--reuse", action="append", type=Path, default=None,
+                        metavar="FOLDER",
+                        help="copy the finished cells x seeds this run needs from another "
+                        "results folder instead of running them (same config apart from rq, "
+                        "factor, levels, chains, seed, seeds: e.g. RQ2's F rows from an RQ1 "
+                        "folder, or seeds run elsewhere); repeat for several")
     add_execution_options(parser, quiet_help="no progress bar, no table")
     parser.add_argument("--executor", default="local", choices=("local", "ray"),
                         help="local (default): cells one after another here; ray: cells x "
@@ -112,7 +118,7 @@ def run(args: argparse.Namespace) -> int:
         report = run_experiment(config=config, out=out, backend=args.backend,
                                 workers=args.workers, quiet=args.quiet,
                                 executor=args.executor, address=args.address,
-                                cpus_per_cell=args.cpus_per_cell)
+                                cpus_per_cell=args.cpus_per_cell, reuse=args.reuse or ())
     except KeyboardInterrupt:
         print(f"\ninterrupted: every finished iteration is saved in {out}; rerun the same "
               "command to resume", file=sys.stderr)

@@ -17,6 +17,12 @@ Everything is validated before anything is simulated: the config, the backend an
 worker count, the planner, the output folder (created, then a probe file written), a
 folder holding another config, and every existing checkpoint. A finished seed (its
 ``test_scores.json`` exists) is skipped; an unfinished one resumes from its checkpoint.
+
+``reuse``: other results folders of the same config, apart from the selection (rq,
+factor, levels, chains, seed, seeds). A cell x seed this run needs that one of them has
+finished is copied instead of run: the same cell name and seed derive the same objects
+and planner seed, so the copy is what this run would compute (RQ2's and RQ3's F rows
+are RQ1 cells; seeds run in separate folders join one table).
 """
 
 from __future__ import annotations
@@ -24,8 +30,10 @@ from __future__ import annotations
 import dataclasses
 import functools
 import os
+import shutil
 import sys
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -54,6 +62,7 @@ from cc_drake.experiment.results import (
 __all__ = ["ExperimentReport", "WorkItem", "run_experiment", "work_items"]
 
 BACKENDS = ("serial", "threads", "processes")
+SELECTION_KEYS = ("rq", "factor", "levels", "chains", "seed", "seeds")
 TEST_SCORE_KEYS = ("rq", "cell", "factor", "planner", "seed", "f1", "silhouette", "reward",
                    "best_search_reward", "seconds")
 
@@ -96,6 +105,7 @@ def run_experiment(
     executor: str = "local",
     address: str | None = None,
     cpus_per_cell: int | None = None,
+    reuse: Sequence[str | os.PathLike] = (),
 ) -> ExperimentReport:
     """Run (or resume) an experiment into the folder ``out``.
 
@@ -104,7 +114,8 @@ def run_experiment(
     quiet: no progress bars or messages. executor: "local" (the cells one after another
     here) or "ray" (cells x seeds as Ray tasks of ``cpus_per_cell`` CPUs, default 1, on
     the cluster at ``address`` or a local Ray; see :mod:`cc_drake.experiment.executor`).
-    Raises ValueError / PermissionError before any simulation on bad input.
+    reuse: results folders whose finished cells x seeds are copied instead of run (the
+    module docstring). Raises ValueError / PermissionError before any simulation on bad input.
     """
     from cc_drake.experiment.executor import make_executor
 
@@ -118,9 +129,14 @@ def run_experiment(
     items = work_items(config, out)
     for item in items:
         _check_existing(item, planner)
+    copies = _reusable(items, out, config, reuse)
     with runner:
         write_text_atomic(out / "config.yaml", config.to_yaml())
         _write_versions(out)
+        for item, source in copies:
+            _copy_seed_folder(source, item.directory)
+            if not quiet:
+                print(f"{item.cell} seed {item.seed}: copied from {source}", file=sys.stderr)
         rows = {index: _finished_row(item) for index, item in enumerate(items)}
         for index, row in rows.items():
             if row is not None and not quiet:
@@ -173,13 +189,7 @@ def _prepare_folder(out: Path, config: ExperimentConfig) -> Path:
         raise PermissionError(f"output folder {out} is not writable: {error}") from None
     saved = out / "config.yaml"
     if saved.exists():
-        try:
-            old = yaml.safe_load(saved.read_text(encoding="utf-8"))
-        except yaml.YAMLError as error:
-            raise ValueError(f"{saved} is corrupt: {error}") from None
-        if not isinstance(old, dict):
-            raise ValueError(f"{saved} is corrupt: not a mapping")
-        differences = config_differences(old, config.to_dict())
+        differences = config_differences(_saved_config(saved), config.to_dict())
         if differences:
             raise ValueError(
                 f"{out} holds a run with a different config ({'; '.join(differences)}); "
@@ -189,6 +199,73 @@ def _prepare_folder(out: Path, config: ExperimentConfig) -> Path:
         raise ValueError(f"{out} has a cells/ folder but no config.yaml: not a results "
                          "folder of this program; choose another --out")
     return out.resolve()
+
+
+def _saved_config(saved: Path) -> dict[str, Any]:
+    """A results folder's config.yaml as a dict (ValueError naming a corrupt file)."""
+    try:
+        old = yaml.safe_load(saved.read_text(encoding="utf-8"))
+    except yaml.YAMLError as error:
+        raise ValueError(f"{saved} is corrupt: {error}") from None
+    if not isinstance(old, dict):
+        raise ValueError(f"{saved} is corrupt: not a mapping")
+    return old
+
+
+def _reusable(items: list[WorkItem], out: Path, config: ExperimentConfig,
+              folders: Sequence[str | os.PathLike]) -> list[tuple[WorkItem, Path]]:
+    """(item, finished seed folder to copy) for each unfinished item that one of
+    ``folders`` has finished, the first folder that has it; every folder and every seed
+    folder it gives checked first (ValueError naming it)."""
+    mine = {k: v for k, v in config.to_dict().items() if k not in SELECTION_KEYS}
+    checked = []
+    for folder in map(Path, folders):
+        saved = folder / "config.yaml"
+        if not saved.is_file():
+            raise ValueError(f"reuse folder {folder} has no config.yaml: not a results "
+                             "folder of this program")
+        if folder.resolve() == out:
+            raise ValueError(f"reuse folder {folder} is the output folder")
+        old = _saved_config(saved)
+        differences = config_differences(
+            {k: v for k, v in old.items() if k not in SELECTION_KEYS}, mine)
+        if differences:
+            raise ValueError(
+                f"reuse folder {folder} was run with a different config "
+                f"({'; '.join(differences)}); only {', '.join(SELECTION_KEYS)} may differ")
+        checked.append(folder)
+    copies = []
+    for item in items:
+        if (item.directory / "test_scores.json").exists():
+            continue
+        relative = item.directory.relative_to(out)
+        for folder in checked:
+            source = folder / relative
+            if not (source / "test_scores.json").exists():
+                continue
+            donor = dataclasses.replace(item, directory=source)
+            _finished_row(donor)  # corrupt or another cell/seed: ValueError
+            scores = read_json(source / "test_scores.json", what="test scores")
+            seeds = {k: scores.get(k) for k in ("objects_seed", "planner_seed")}
+            if seeds != {"objects_seed": item.objects_seed, "planner_seed": item.planner_seed}:
+                raise ValueError(f"{source} was drawn with other seeds ({seeds}) than this "
+                                 f"run's {item.cell} seed {item.seed}; it cannot be reused")
+            copies.append((item, source))
+            break
+    return copies
+
+
+def _copy_seed_folder(source: Path, target: Path) -> None:
+    """Copy a finished seed folder over ``target`` (an unfinished one is replaced);
+    through a temporary folder, so that a killed copy leaves no half seed folder."""
+    target.parent.mkdir(parents=True, exist_ok=True)
+    staging = target.parent / f".{target.name}.reuse.tmp"
+    if staging.exists():
+        shutil.rmtree(staging)
+    shutil.copytree(source, staging)
+    if target.exists():
+        shutil.rmtree(target)
+    staging.rename(target)
 
 
 def _check_existing(item: WorkItem, planner: Planner) -> None:

@@ -37,14 +37,14 @@ def tiny_run(tmp_path_factory):
     return out
 
 
+def _refuse_engine(*args, **kwargs):
+    raise AssertionError("a rollout engine was built")
+
+
 @pytest.fixture
 def no_simulation(monkeypatch):
     """Any attempt to build a rollout engine fails the test."""
-
-    def refuse(*args, **kwargs):
-        raise AssertionError("a rollout engine was built")
-
-    monkeypatch.setattr(rollout, "RolloutEngine", refuse)
+    monkeypatch.setattr(rollout, "RolloutEngine", _refuse_engine)
 
 
 def read_csv(path):
@@ -256,3 +256,68 @@ def test_a_tiny_run_of_each_rq_renders_the_papers_table(rq, selection, cells, ex
         assert text in table, text
     row = rows[0]
     assert f"{row['f1']:.2f} ± 0.00 (paper" in table
+
+
+def _same_files(ours, theirs):
+    names = sorted(p.name for p in theirs.iterdir())
+    assert sorted(p.name for p in ours.iterdir()) == names
+    for name in names:
+        assert (ours / name).read_bytes() == (theirs / name).read_bytes(), name
+
+
+def test_reuse_copies_an_rq1_cell_as_the_f_row_of_rq2(tiny_run, tmp_path, no_simulation):
+    out = tmp_path / "rq2"
+    command = ["experiment", "rq2", "--factor", "mass", "--level", "0", *TINY[4:],
+               "--out", str(out), "--reuse", str(tiny_run)]
+    assert main(command) == 0
+    _same_files(out.joinpath(*SEED_DIR), tiny_run.joinpath(*SEED_DIR))
+    rows = json.loads((out / "results.json").read_text())
+    assert [(row["cell"], row["seed"]) for row in rows] == [("rq1/mass", 0)]
+    assert "| Mass | F |" in (out / "table.md").read_text()
+
+
+def test_reuse_joins_seeds_run_in_separate_folders(tiny_run, tmp_path, monkeypatch):
+    second = tmp_path / "seed1"
+    assert main([*TINY, "--seed", "1", "--out", str(second)]) == 0
+    monkeypatch.setattr(rollout, "RolloutEngine", _refuse_engine)
+    both = tmp_path / "both"
+    assert main([*TINY, "--seeds", "2", "--out", str(both), "--reuse", str(tiny_run),
+                 "--reuse", str(second)]) == 0
+    _same_files(both.joinpath(*SEED_DIR), tiny_run.joinpath(*SEED_DIR))
+    seed_1 = ("cells", "rq1_mass", "seed_1")
+    _same_files(both.joinpath(*seed_1), second.joinpath(*seed_1))
+    rows = json.loads((both / "results.json").read_text())
+    assert [row["seed"] for row in rows] == [0, 1]
+    assert yaml.safe_load((both / "config.yaml").read_text())["seeds"] == 2
+
+
+@pytest.mark.parametrize("case", ["other config", "not a results folder", "other seeds"])
+def test_a_folder_that_cannot_be_reused_is_refused_before_any_work(
+        case, tiny_run, tmp_path, no_simulation, capsys):
+    options, donor = [], tmp_path / "donor"
+    if case == "other config":
+        donor, options, message = tiny_run, ["--plans", "3"], "cem.n_plans: 2 (folder) vs 3 (now)"
+    elif case == "not a results folder":
+        donor.mkdir()
+        message = "has no config.yaml"
+    else:
+        shutil.copytree(tiny_run, donor)
+        path = donor.joinpath(*SEED_DIR, "test_scores.json")
+        scores = json.loads(path.read_text())
+        path.write_text(json.dumps({**scores, "objects_seed": scores["objects_seed"] + 1}))
+        message = "drawn with other seeds"
+    out = tmp_path / "out"
+    assert main([*TINY, *options, "--out", str(out), "--reuse", str(donor)]) == 2
+    assert message in capsys.readouterr().err
+    assert not (out / "cells").exists()
+
+
+def test_reuse_replaces_an_unfinished_seed_folder(tiny_run, tmp_path, no_simulation):
+    out = tmp_path / "out"
+    shutil.copytree(tiny_run, out)
+    unfinished = out.joinpath(*SEED_DIR)
+    (unfinished / "test_scores.json").unlink()
+    (unfinished / "best_plan.npy").write_bytes(b"half written")
+    assert main([*TINY, "--out", str(out), "--reuse", str(tiny_run)]) == 0
+    _same_files(unfinished, tiny_run.joinpath(*SEED_DIR))
+    assert not list(unfinished.parent.glob(".*.tmp"))
