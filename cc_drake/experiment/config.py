@@ -354,6 +354,17 @@ def derived_seeds(seed: int, cell: str) -> tuple[int, int]:
     return objects_seed, planner_seed
 
 
+def run_differences(old: Mapping[str, Any], new: Mapping[str, Any],
+                    ignore: tuple[str, ...] = ()) -> list[str]:
+    """:func:`config_differences` of two config dicts over what decides a run's results:
+    the section of the planner that neither runs (``cem`` of a PPO run, ``ppo`` of a CEM
+    run) and the keys ``ignore`` are left out."""
+    unused = [name for name in PLANNERS if name not in (old.get("planner"), new.get("planner"))]
+    drop = set(ignore) | set(unused)
+    return config_differences({k: v for k, v in old.items() if k not in drop},
+                              {k: v for k, v in new.items() if k not in drop})
+
+
 def config_differences(old: Mapping[str, Any], new: Mapping[str, Any], prefix: str = "") -> list[str]:
     """``"key: old -> new"`` for every leaf where two config dicts differ."""
     out = []

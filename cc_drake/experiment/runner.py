@@ -43,7 +43,7 @@ import yaml
 
 from cc_drake.experiment.adapters import make_planner
 from cc_drake.experiment.checkpoint import CheckpointStore
-from cc_drake.experiment.config import ExperimentConfig, config_differences, derived_seeds
+from cc_drake.experiment.config import ExperimentConfig, derived_seeds, run_differences
 from cc_drake.experiment.files import (
     read_json,
     write_json_atomic,
@@ -189,7 +189,7 @@ def _prepare_folder(out: Path, config: ExperimentConfig) -> Path:
         raise PermissionError(f"output folder {out} is not writable: {error}") from None
     saved = out / "config.yaml"
     if saved.exists():
-        differences = config_differences(_saved_config(saved), config.to_dict())
+        differences = run_differences(_saved_config(saved), config.to_dict())
         if differences:
             raise ValueError(
                 f"{out} holds a run with a different config ({'; '.join(differences)}); "
@@ -217,7 +217,6 @@ def _reusable(items: list[WorkItem], out: Path, config: ExperimentConfig,
     """(item, finished seed folder to copy) for each unfinished item that one of
     ``folders`` has finished, the first folder that has it; every folder and every seed
     folder it gives checked first (ValueError naming it)."""
-    mine = {k: v for k, v in config.to_dict().items() if k not in SELECTION_KEYS}
     checked = []
     for folder in map(Path, folders):
         saved = folder / "config.yaml"
@@ -226,9 +225,8 @@ def _reusable(items: list[WorkItem], out: Path, config: ExperimentConfig,
                              "folder of this program")
         if folder.resolve() == out:
             raise ValueError(f"reuse folder {folder} is the output folder")
-        old = _saved_config(saved)
-        differences = config_differences(
-            {k: v for k, v in old.items() if k not in SELECTION_KEYS}, mine)
+        differences = run_differences(_saved_config(saved), config.to_dict(),
+                                      ignore=SELECTION_KEYS)
         if differences:
             raise ValueError(
                 f"reuse folder {folder} was run with a different config "

@@ -108,6 +108,15 @@ def test_a_different_config_in_the_same_folder_is_refused(tiny_run, no_simulatio
     assert "different config" in error and "cem.n_iterations: 2 (folder) vs 3 (now)" in error
 
 
+def test_the_unused_planners_settings_do_not_block_a_resume(tiny_run, tmp_path, no_simulation):
+    out = tmp_path / "older"
+    shutil.copytree(tiny_run, out)
+    config = yaml.safe_load((out / "config.yaml").read_text())
+    config["ppo"]["init_std"] += 0.5  # a CEM folder written when PPO's default was another
+    (out / "config.yaml").write_text(yaml.safe_dump(config))
+    assert main([*TINY, "--out", str(out)]) == 0
+
+
 def test_a_killed_run_resumes_to_the_uninterrupted_result(tiny_run, tmp_path):
     out = tmp_path / "killed"
     command = [sys.executable, "-m", "cc_drake", *TINY, "--out", str(out)]
