@@ -25,6 +25,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from cc_drake.checks import is_int
 from cc_drake.experiment.config import PROFILES, profile_config
 from cc_drake.factors import FACTOR_NAMES, FACTOR_RANGES, FACTOR_UNITS
 from cc_drake.planners.cem_config import CEMConfig
@@ -35,10 +36,6 @@ __all__ = ["MAX_DEPTH", "TreeConfig", "check_value", "default_nuisance", "resolv
 MAX_DEPTH = 10
 """The deepest tree accepted (1023 nodes): deeper intervals are below what any
 budget here can separate."""
-
-
-def _is_int(value: Any) -> bool:
-    return isinstance(value, int) and not isinstance(value, bool)
 
 
 def _fail(message: str) -> None:
@@ -133,7 +130,7 @@ class TreeConfig:
 
     def __post_init__(self) -> None:
         _check_factor(self.factor)
-        if not (_is_int(self.depth) and 1 <= self.depth <= MAX_DEPTH):
+        if not (is_int(self.depth) and 1 <= self.depth <= MAX_DEPTH):
             _fail(f"depth {self.depth!r} is invalid: must be an integer from 1 to {MAX_DEPTH}")
         object.__setattr__(self, "interval",
                            _check_range(self.factor, self.interval, f"{self.factor} interval"))
@@ -153,11 +150,11 @@ class TreeConfig:
                   f"{', '.join(ASSIGNMENTS)}")
         if self.profile not in PROFILES:
             _fail(f"profile {self.profile!r} is unknown; choose one of {', '.join(PROFILES)}")
-        if not (_is_int(self.objects) and self.objects >= 2):
+        if not (is_int(self.objects) and self.objects >= 2):
             _fail(f"objects {self.objects!r} is invalid: must be an integer >= 2 per half")
-        if not (_is_int(self.references) and self.references >= 0):
+        if not (is_int(self.references) and self.references >= 0):
             _fail(f"references {self.references!r} is invalid: must be an integer >= 0")
-        if not (_is_int(self.seed) and self.seed >= 0):
+        if not (is_int(self.seed) and self.seed >= 0):
             _fail(f"seed {self.seed!r} is invalid: must be an integer >= 0")
         self.search.validate()
         self.scorer.validate()
@@ -210,7 +207,7 @@ def resolve_tree_config(
     _check_factor(factor)
     base = profile_config(profile)
     for name, value in (("iterations", n_iterations), ("plans", n_plans), ("objects", objects)):
-        if value is not None and not (_is_int(value) and value >= 1):
+        if value is not None and not (is_int(value) and value >= 1):
             _fail(f"{name} {value!r} is invalid: must be an integer >= 1")
     if nuisance is True:
         nuisance = default_nuisance(factor)

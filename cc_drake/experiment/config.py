@@ -50,6 +50,7 @@ from typing import Any, Optional, Union, get_args, get_origin
 
 import numpy as np
 
+from cc_drake.checks import is_int
 from cc_drake.planners.cem_config import CEMConfig
 from cc_drake.planners.ppo_config import PPO_PRESETS, PPOConfig
 from cc_drake.scenarios.model import ObjectCounts
@@ -69,10 +70,6 @@ __all__ = [
 PLANNERS: tuple[str, ...] = ("cem", "ppo")
 RESEARCH_QUESTIONS: tuple[str, ...] = ("rq1", "rq2", "rq3", "rq4", "rq5")
 PROFILES: tuple[str, ...] = ("quick", "default", "paper")
-
-
-def _is_int(value: Any) -> bool:
-    return isinstance(value, int | np.integer) and not isinstance(value, bool)
 
 
 def _require(condition: bool, message: str) -> None:
@@ -130,9 +127,9 @@ class ExperimentConfig:
                  f"planner {self.planner!r} is unknown; choose one of {', '.join(PLANNERS)}")
         _require(self.profile in PROFILES,
                  f"profile {self.profile!r} is unknown; choose one of {', '.join(PROFILES)}")
-        _require(_is_int(self.seed) and self.seed >= 0,
+        _require(is_int(self.seed) and self.seed >= 0,
                  f"seed {self.seed!r} is invalid: must be an integer >= 0")
-        _require(_is_int(self.seeds) and self.seeds >= 1,
+        _require(is_int(self.seeds) and self.seeds >= 1,
                  f"seeds {self.seeds!r} is invalid: must be an integer >= 1")
         for name in ("scene", "cem", "ppo", "scorer"):
             try:
@@ -142,7 +139,7 @@ class ExperimentConfig:
         for name in ("fit", "eval", "test"):
             counts = getattr(self.objects, name)
             ok = isinstance(counts, list | tuple) and len(counts) == 2
-            _require(ok and all(_is_int(n) and n >= 1 for n in counts),
+            _require(ok and all(is_int(n) and n >= 1 for n in counts),
                      f"objects.{name} = {counts!r} is invalid: must be two integers >= 1")
         _require(sum(self.objects.eval) >= 3 and sum(self.objects.test) >= 3,
                  "objects: the eval and test sets need at least 3 objects (silhouette)")
@@ -226,9 +223,9 @@ def resolve_config(
     """
     for name, value in (("n_iterations", n_iterations), ("n_plans", n_plans),
                         ("objects", objects), ("seeds", seeds)):
-        if value is not None and not (_is_int(value) and value >= 1):
+        if value is not None and not (is_int(value) and value >= 1):
             raise ValueError(f"{name} {value!r} is invalid: must be an integer >= 1")
-    if seed is not None and not (_is_int(seed) and seed >= 0):
+    if seed is not None and not (is_int(seed) and seed >= 0):
         raise ValueError(f"seed {seed!r} is invalid: must be an integer >= 0")
     config = profile_config(profile, rq=rq, planner=planner)
     if config_file is not None:
@@ -323,7 +320,7 @@ def _check_value(value: Any, kind, name: str) -> None:
     if kind is bool:
         ok, what = isinstance(value, bool), "true or false"
     elif kind is int:
-        ok, what = _is_int(value), "an integer"
+        ok, what = is_int(value), "an integer"
     elif kind is float:
         ok = isinstance(value, int | float) and not isinstance(value, bool)
         what = "a number"

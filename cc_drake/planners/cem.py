@@ -54,10 +54,6 @@ Objective = Callable[[np.ndarray], Any]
 """plans (P, horizon, action_dim) -> rewards (P,) or (rewards (P,), info {name: (P,)})."""
 
 
-def _is_int(value: Any) -> bool:
-    return isinstance(value, int | np.integer) and not isinstance(value, bool)
-
-
 def _encode_float(value: float) -> float | str:
     """A float as JSON data: non-finite values become "nan", "inf", "-inf"."""
     value = float(value)

@@ -9,15 +9,11 @@ import dataclasses
 import math
 from typing import Any
 
-import numpy as np
+from cc_drake.checks import is_int
 
 __all__ = ["SAMPLERS", "CEMConfig"]
 
 SAMPLERS = ("uniform", "gaussian")
-
-
-def _is_int(value: Any) -> bool:
-    return isinstance(value, int | np.integer) and not isinstance(value, bool)
 
 
 def _check(condition: bool, field: str, value: Any, requirement: str) -> None:
@@ -59,7 +55,7 @@ class CEMConfig:
         """ValueError naming the field of the first invalid setting (run again after
         a typed-YAML load, which sets the fields after construction)."""
         for field in ("n_plans", "n_iterations", "horizon", "action_dim", "seed"):
-            _check(_is_int(getattr(self, field)), field, getattr(self, field), "an int")
+            _check(is_int(getattr(self, field)), field, getattr(self, field), "an int")
         _check(self.n_plans >= 2, "n_plans", self.n_plans, ">= 2")
         _check(self.n_iterations >= 1, "n_iterations", self.n_iterations, ">= 1")
         _check(self.horizon >= 1, "horizon", self.horizon, ">= 1")

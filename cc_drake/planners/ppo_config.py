@@ -22,6 +22,8 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
+from cc_drake.checks import is_int, is_number
+
 __all__ = ["OBSERVATIONS", "PPO_PRESETS", "REPORTS", "PPOConfig", "ppo_preset"]
 
 HORIZON = 6
@@ -32,14 +34,6 @@ statistics and the knot (36 numbers), or the knot only (7: an open-loop policy).
 REPORTS = ("policy", "best")
 """Which plan a search reports: the deterministic policy's plan on the training batch,
 or the best of it and every training episode's plan, by reward on the training batch."""
-
-
-def _is_int(value: Any) -> bool:
-    return isinstance(value, int) and not isinstance(value, bool)
-
-
-def _is_number(value: Any) -> bool:
-    return isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
 
 
 def _check(condition: bool, name: str, value: Any, requirement: str) -> None:
@@ -97,15 +91,15 @@ class PPOConfig:
         """ValueError naming the first invalid field (call it after ``yaml_load_typed``)."""
         for name in ("n_iterations", "episodes_per_update", "n_epochs", "checkpoint_every"):
             value = getattr(self, name)
-            _check(_is_int(value) and value >= 1, name, value, "an int >= 1")
-        _check(_is_int(self.seed) and self.seed >= 0, "seed", self.seed, "an int >= 0")
+            _check(is_int(value) and value >= 1, name, value, "an int >= 1")
+        _check(is_int(self.seed) and self.seed >= 0, "seed", self.seed, "an int >= 0")
         _check(self.n_iterations % self.episodes_per_update == 0, "n_iterations",
                self.n_iterations,
                f"a multiple of episodes_per_update = {self.episodes_per_update}")
         positive = ("learning_rate", "gamma", "clip_range", "max_grad_norm", "init_std")
         for name in (*positive, "gae_lambda", "ent_coef", "vf_coef"):
             value = getattr(self, name)
-            _check(_is_number(value), name, value, "a finite number")
+            _check(is_number(value), name, value, "a finite number")
             _check(value > 0 if name in positive else value >= 0, name, value,
                    "> 0" if name in positive else ">= 0")
         _check(0 < self.gamma <= 1, "gamma", self.gamma, "in (0, 1]")
@@ -114,7 +108,7 @@ class PPOConfig:
                self.normalize_advantage, "a bool")
         arch = self.net_arch
         _check(isinstance(arch, list) and len(arch) > 0
-               and all(_is_int(n) and n >= 1 for n in arch),
+               and all(is_int(n) and n >= 1 for n in arch),
                "net_arch", arch, "a non-empty list of ints >= 1")
         _check(self.observation in OBSERVATIONS, "observation", self.observation,
                f"one of {', '.join(OBSERVATIONS)}")

@@ -7,18 +7,13 @@ This module deliberately does not use ``from __future__ import annotations``: Dr
 import dataclasses
 import math
 
-import numpy as np
-
+from cc_drake.checks import is_number
 from cc_drake.scoring.divergence import DEFAULT_GAMMA, ORIGINAL_GAMMA, _check_gamma
 
 __all__ = ["DEFAULT_GAMMA", "DEFAULT_RESOLUTION", "ORIGINAL_GAMMA", "ScorerConfig"]
 
 DEFAULT_RESOLUTION = 1e-4
 """Positions are rounded to 0.1 mm before scoring (see :class:`cc_drake.scoring.Scorer`)."""
-
-
-def _is_number(value) -> bool:
-    return isinstance(value, int | float | np.integer | np.floating) and not isinstance(value, bool)
 
 
 @dataclasses.dataclass
@@ -55,13 +50,13 @@ class ScorerConfig:
         if self.silhouette not in ("divergence", "dtw"):
             raise ValueError(f'silhouette must be "divergence" or "dtw", got {self.silhouette!r}')
         weight = self.silhouette_weight
-        if not (_is_number(weight) and math.isfinite(weight) and weight >= 0.0):
+        if not (is_number(weight) and math.isfinite(weight) and weight >= 0.0):
             raise ValueError(f"silhouette_weight must be finite and ≥ 0, got {weight!r}")
-        if not (_is_number(self.downsample) and int(self.downsample) == self.downsample
+        if not (is_number(self.downsample) and int(self.downsample) == self.downsample
                 and self.downsample >= 1):
             raise ValueError(f"downsample must be an integer ≥ 1, got {self.downsample!r}")
         resolution = self.resolution
-        if not (_is_number(resolution) and math.isfinite(resolution) and resolution >= 0.0):
+        if not (is_number(resolution) and math.isfinite(resolution) and resolution >= 0.0):
             raise ValueError(f"resolution must be finite and ≥ 0 (m), got {resolution!r}")
 
     @classmethod

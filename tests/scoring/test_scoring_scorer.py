@@ -216,6 +216,7 @@ def test_wrong_input_raises_value_error_naming_the_problem(change, message):
         ({"silhouette_weight": np.nan}, "silhouette_weight"),
         ({"downsample": 0}, "downsample"),
         ({"downsample": 1.5}, "downsample"),
+        ({"downsample": np.inf}, "downsample"),
     ],
 )
 def test_bad_scorer_settings_raise(kwargs, message):
