@@ -3,7 +3,7 @@ planner: ppo
 profile: default
 levels: [0, 6]
 seed: 0
-seeds: 1
+seeds: 3
 scene:
   plant:
     time_step: 0.002
