@@ -1,7 +1,7 @@
 rq: rq2
 planner: cem
 profile: default
-levels: [0, 6]
+levels: [0, 3, 6]
 seed: 0
 seeds: 1
 scene:
@@ -42,7 +42,7 @@ ppo:
   max_grad_norm: 10.0
   normalize_advantage: true
   net_arch: [256, 128]
-  init_std: 0.5
+  init_std: 1.0
   observation: knot
   report: best
   checkpoint_every: 10
