@@ -19,7 +19,7 @@ folder holding another config, and every existing checkpoint. A finished seed (i
 ``test_scores.json`` exists) is skipped; an unfinished one resumes from its checkpoint.
 
 ``reuse``: other results folders of the same config, apart from the selection (rq,
-factor, levels, chains, seed, seeds). A cell x seed this run needs that one of them has
+factor, levels, chains, seed, seeds) and the unused planner's section. A cell x seed this run needs that one of them has
 finished is copied instead of run: the same cell name and seed derive the same objects
 and planner seed, so the copy is what this run would compute (RQ2's and RQ3's F rows
 are RQ1 cells; seeds run in separate folders join one table).

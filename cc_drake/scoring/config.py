@@ -5,7 +5,6 @@ This module deliberately does not use ``from __future__ import annotations``: Dr
 """
 
 import dataclasses
-import math
 
 from cc_drake.checks import is_number
 from cc_drake.scoring.divergence import DEFAULT_GAMMA, ORIGINAL_GAMMA, _check_gamma
@@ -50,13 +49,13 @@ class ScorerConfig:
         if self.silhouette not in ("divergence", "dtw"):
             raise ValueError(f'silhouette must be "divergence" or "dtw", got {self.silhouette!r}')
         weight = self.silhouette_weight
-        if not (is_number(weight) and math.isfinite(weight) and weight >= 0.0):
+        if not (is_number(weight) and weight >= 0.0):
             raise ValueError(f"silhouette_weight must be finite and ≥ 0, got {weight!r}")
         if not (is_number(self.downsample) and int(self.downsample) == self.downsample
                 and self.downsample >= 1):
             raise ValueError(f"downsample must be an integer ≥ 1, got {self.downsample!r}")
         resolution = self.resolution
-        if not (is_number(resolution) and math.isfinite(resolution) and resolution >= 0.0):
+        if not (is_number(resolution) and resolution >= 0.0):
             raise ValueError(f"resolution must be finite and ≥ 0 (m), got {resolution!r}")
 
     @classmethod
