@@ -69,6 +69,10 @@ def add_options(parser: argparse.ArgumentParser) -> None:
                         "results folder instead of running them (same config apart from rq, "
                         "factor, levels, chains, seed, seeds: e.g. RQ2's F rows from an RQ1 "
                         "folder, or seeds run elsewhere); repeat for several")
+    parser.add_argument("--reuse-only", action="store_true",
+                        help="copy what the --reuse folders have finished and write the "
+                        "results and table of the finished cells x seeds; simulate nothing "
+                        "(the other cells stay missing until a run without it)")
     add_execution_options(parser, quiet_help="no progress bar, no table")
     parser.add_argument("--executor", default="local", choices=("local", "ray"),
                         help="local (default): cells one after another here; ray: cells x "
@@ -118,7 +122,8 @@ def run(args: argparse.Namespace) -> int:
         report = run_experiment(config=config, out=out, backend=args.backend,
                                 workers=args.workers, quiet=args.quiet,
                                 executor=args.executor, address=args.address,
-                                cpus_per_cell=args.cpus_per_cell, reuse=args.reuse or ())
+                                cpus_per_cell=args.cpus_per_cell, reuse=args.reuse or (),
+                                reuse_only=args.reuse_only)
     except KeyboardInterrupt:
         print(f"\ninterrupted: every finished iteration is saved in {out}; rerun the same "
               "command to resume", file=sys.stderr)

@@ -22,7 +22,9 @@ folder holding another config, and every existing checkpoint. A finished seed (i
 factor, levels, chains, seed, seeds) and the unused planner's section. A cell x seed this run needs that one of them has
 finished is copied instead of run: the same cell name and seed derive the same objects
 and planner seed, so the copy is what this run would compute (RQ2's and RQ3's F rows
-are RQ1 cells; seeds run in separate folders join one table).
+are RQ1 cells; seeds run in separate folders join one table). With ``reuse_only`` nothing
+is simulated: the folder's results and table hold the cells x seeds that are finished
+(copied or already there), and the others stay missing until a run without it.
 """
 
 from __future__ import annotations
@@ -106,6 +108,7 @@ def run_experiment(
     address: str | None = None,
     cpus_per_cell: int | None = None,
     reuse: Sequence[str | os.PathLike] = (),
+    reuse_only: bool = False,
 ) -> ExperimentReport:
     """Run (or resume) an experiment into the folder ``out``.
 
@@ -115,7 +118,9 @@ def run_experiment(
     here) or "ray" (cells x seeds as Ray tasks of ``cpus_per_cell`` CPUs, default 1, on
     the cluster at ``address`` or a local Ray; see :mod:`cc_drake.experiment.executor`).
     reuse: results folders whose finished cells x seeds are copied instead of run (the
-    module docstring). Raises ValueError / PermissionError before any simulation on bad input.
+    module docstring); reuse_only: copy and tabulate, simulate nothing (the report's rows
+    are then the finished cells x seeds only). Raises ValueError / PermissionError before
+    any simulation on bad input.
     """
     from cc_drake.experiment.executor import make_executor
 
@@ -143,6 +148,11 @@ def run_experiment(
                 print(f"{items[index].cell} seed {items[index].seed}: already done (F1 "
                       f"{row['f1']:.2f}, S {row['silhouette']:.3f})", file=sys.stderr)
         todo = [index for index, row in rows.items() if row is None]
+        if reuse_only:
+            if todo and not quiet:
+                print(f"--reuse-only: {len(todo)} of {len(items)} cells x seeds are not "
+                      "finished in any folder and were not run", file=sys.stderr)
+            todo = []
         run_item = functools.partial(_run_item, config=config, planner=planner,
                                      backend=backend, workers=workers)
         done = [r for r in rows.values() if r is not None]
@@ -151,8 +161,8 @@ def run_experiment(
             rows[todo[position]] = row
             table = write_results(out, [r for r in rows.values() if r is not None],
                                   rq=config.rq)
-    return ExperimentReport(out=out, rows=[rows[index] for index in range(len(items))],
-                            table=table)
+    finished = [rows[index] for index in range(len(items)) if rows[index] is not None]
+    return ExperimentReport(out=out, rows=finished, table=table)
 
 
 def work_items(config: ExperimentConfig, out: Path) -> list[WorkItem]:

@@ -330,3 +330,19 @@ def test_reuse_replaces_an_unfinished_seed_folder(tiny_run, tmp_path, no_simulat
     assert main([*TINY, "--out", str(out), "--reuse", str(tiny_run)]) == 0
     _same_files(unfinished, tiny_run.joinpath(*SEED_DIR))
     assert not list(unfinished.parent.glob(".*.tmp"))
+
+
+def test_reuse_only_tabulates_the_finished_cells_and_runs_nothing(
+        tiny_run, tmp_path, no_simulation, capsys):
+    out = tmp_path / "joined"
+    command = ["experiment", "rq1", *TINY[4:], "--out", str(out), "--reuse", str(tiny_run),
+               "--reuse-only"]
+    command.remove("--quiet")
+    assert main(command) == 0
+    assert "4 of 5 cells x seeds are not finished" in capsys.readouterr().err
+    assert [p.name for p in (out / "cells").iterdir()] == ["rq1_mass"]
+    _same_files(out.joinpath(*SEED_DIR), tiny_run.joinpath(*SEED_DIR))
+    rows = json.loads((out / "results.json").read_text())
+    assert [(row["cell"], row["seed"]) for row in rows] == [("rq1/mass", 0)]
+    table = (out / "table.md").read_text()
+    assert "| Mass | F |" in table and "| Size | F | [0.05,0.0667][0.0833,0.1] | — " in table
