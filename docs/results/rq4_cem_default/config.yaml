@@ -1,7 +1,6 @@
 rq: rq4
 planner: cem
 profile: default
-factor: mass
 seed: 0
 seeds: 1
 scene:
