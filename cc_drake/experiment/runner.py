@@ -90,7 +90,8 @@ class WorkItem:
 
 @dataclass(frozen=True)
 class ExperimentReport:
-    """A finished run: its folder, one results row per cell x seed, and table.md's text."""
+    """A finished run: its folder, one results row per finished cell x seed (every one, unless
+    ``reuse_only``), and table.md's text."""
 
     out: Path
     rows: list[dict[str, Any]]
