@@ -156,14 +156,17 @@ def run_experiment(
             todo = []
         run_item = functools.partial(_run_item, config=config, planner=planner,
                                      backend=backend, workers=workers)
-        done = [r for r in rows.values() if r is not None]
+        done = _finished_rows(rows)
         table = write_results(out, done, rq=config.rq) if done else ""
         for position, row in runner.map([items[index] for index in todo], run_item):
             rows[todo[position]] = row
-            table = write_results(out, [r for r in rows.values() if r is not None],
-                                  rq=config.rq)
-    finished = [rows[index] for index in range(len(items)) if rows[index] is not None]
-    return ExperimentReport(out=out, rows=finished, table=table)
+            table = write_results(out, _finished_rows(rows), rq=config.rq)
+    return ExperimentReport(out=out, rows=_finished_rows(rows), table=table)
+
+
+def _finished_rows(rows: dict[int, dict[str, Any] | None]) -> list[dict[str, Any]]:
+    """The results rows of the finished work items, in work-item order."""
+    return [row for row in rows.values() if row is not None]
 
 
 def work_items(config: ExperimentConfig, out: Path) -> list[WorkItem]:
