@@ -246,10 +246,11 @@ def range_text(scenario) -> str:
     """A scenario's Range column as the paper writes it: the intervals of the one factor
     it varies (``[0.01,0.1733][0.3367,0.5]``), or per factor with a prefix when it varies
     several: ``G:[-1.0,-4.5][-8.0,-11.5] L:[0.1,0.28][0.46,0.64][0.82,1.0]`` with the
-    paper's letters when it has one for each (RQ5), else the factors' names (RQ4)."""
+    paper's letters in RQ5 (its Table 9 writes them), else the factors' names (RQ4:
+    ``spinning_friction:[..] gravity:[..]``)."""
     groups = range_groups(scenario)
     if len(groups) == 1:
         return format_range_groups(next(iter(groups.values())))
-    short = all(factor in _RANGE_PREFIXES for factor in groups)
+    short = scenario.name.startswith("rq5/") and all(f in _RANGE_PREFIXES for f in groups)
     return " ".join(f"{_RANGE_PREFIXES[factor] if short else factor}:"
                     f"{format_range_groups(intervals)}" for factor, intervals in groups.items())

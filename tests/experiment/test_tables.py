@@ -237,6 +237,12 @@ def test_our_scenarios_have_the_papers_ranges(cell):
     assert range_text(get_scenario(cell)) == format_range_groups(paper_range(cell))
 
 
+def test_rq4_ranges_name_their_factors_and_rq5_ranges_use_the_papers_letters():
+    assert range_text(get_scenario("rq4/spinning_friction/gravity")) == (
+        "spinning_friction:[0.001,0.334][0.667,1.0] gravity:[-1.0,-4.5][-8.0,-11.5]")
+    assert range_text(get_scenario("rq5/C1")).startswith("G:[-1.0,-4.5][-8.0,-11.5] L:")
+
+
 def test_the_papers_text_numbers_are_our_statistics_of_its_tables():
     for planner in ("cem", "ppo"):
         values = [paper_values(f"rq1/{f}", planner)[1] for f in FACTORS]
