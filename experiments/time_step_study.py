@@ -29,14 +29,10 @@ def transfer_main() -> None:
     """``python experiments/time_step_study.py transfer RESULT_DIR [SEED ...]``."""
     import sys
 
-    from cc_drake.studies.time_step import run_transfer_check
+    from cc_drake.studies.time_step import format_transfer_rows, run_transfer_check
 
     result_dir, seeds = sys.argv[2], tuple(int(s) for s in sys.argv[3:]) or None
-    print("| cell | seed | step | test F1 | test S | at 4 ms: F1 | S |")
-    print("|---|---|---|---|---|---|---|")
-    for row in run_transfer_check(result_dir, seeds=seeds):
-        print(f"| {row['cell']} | {row['seed']} | {row['step_ms']:g} ms | {row['c']:.2f} | "
-              f"{row['s']:.3f} | {row['c_default']:.2f} | {row['s_default']:.3f} |", flush=True)
+    print(format_transfer_rows(run_transfer_check(result_dir, seeds=seeds)), end="")
 
 
 if __name__ == "__main__":

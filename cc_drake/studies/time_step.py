@@ -167,8 +167,8 @@ def run_transfer_check(result_dir, *, steps=(0.001, 0.0005), seeds=None,
     Args:
         seeds: experiment seeds to check (e.g. ``(0,)``); ``None`` for all.
     Returns:
-        One row per cell, seed and step: ``cell, seed, step_ms, c, s`` and the result
-        at the default step from ``test_scores.json`` (``c_default, s_default``).
+        One row per cell, seed and step: ``cell, seed, step_ms, f1, silhouette`` and the
+        result at the default step from ``test_scores.json`` (``c_default, s_default``).
     """
     import json
     from pathlib import Path
@@ -200,3 +200,13 @@ def run_transfer_check(result_dir, *, steps=(0.001, 0.0005), seeds=None,
                          "step_ms": step * 1e3, "f1": score.f1, "silhouette": score.silhouette,
                          "c_default": default["f1"], "s_default": default["silhouette"]})
     return rows
+
+
+def format_transfer_rows(rows) -> str:
+    """The rows of :func:`run_transfer_check` as a markdown table."""
+    lines = ["| cell | seed | step | test F1 | test S | at the default step: F1 | S |",
+             "|---|---|---|---|---|---|---|"]
+    lines += [f"| {row['cell']} | {row['seed']} | {row['step_ms']:g} ms | {row['f1']:.2f} | "
+              f"{row['silhouette']:.3f} | {row['c_default']:.2f} | {row['s_default']:.3f} |"
+              for row in rows]
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,17 @@
+"""The transfer check of the time-step study on a tiny real results folder."""
+
+import json
+
+import pytest
+
+from cc_drake.studies.time_step import format_transfer_rows, run_transfer_check
+
+
+@pytest.mark.slow
+def test_transfer_check_at_the_runs_own_step_gives_the_runs_test_score(tiny_run):
+    scores = json.loads((tiny_run / "cells" / "rq1_mass" / "seed_0" / "test_scores.json").read_text())
+    (row,) = run_transfer_check(tiny_run, steps=(0.002,))
+    assert (row["cell"], row["seed"], row["step_ms"]) == ("rq1_mass", "seed_0", 2.0)
+    assert (row["f1"], row["silhouette"]) == pytest.approx((scores["f1"], scores["silhouette"]))
+    assert (row["c_default"], row["s_default"]) == (scores["f1"], scores["silhouette"])
+    assert "| rq1_mass | seed_0 | 2 ms |" in format_transfer_rows([row])
