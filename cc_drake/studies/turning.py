@@ -1,0 +1,123 @@
+"""How far the best plans of a results folder slide and turn their test cubes.
+
+Behind the RQ4 paragraph of docs/results.md: with spinning friction as the main factor
+the plans found split the cubes by the secondary factor. For every cell and seed of a
+results folder, the seed's test objects are drawn again from its ``scenario.yaml`` (the
+runner's own objects), the best plan is simulated on each with the folder's scene config,
+and per cube two numbers are taken from the logged cube state:
+
+- the *displacement*: the distance (m) in the table plane from the first to the last frame;
+- the *turn*: the change (degrees) of the cube's yaw about the world z axis, unwrapped
+  over the episode, from the first to the last frame, as an absolute value.
+
+Per cell: the correlation of the displacement with every factor the test set varies, and
+the median turn of each group of the main factor. A results copy under ``docs/results/``
+(no trajectories) is enough: the study needs ``config.yaml``, ``scenario.yaml``,
+``best_plan.npy`` and ``test_scores.json``.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from cc_drake.episode import CUBE_POSITION, CUBE_QUATERNION
+from cc_drake.factors import FACTOR_NAMES
+
+
+def yaw_degrees(quaternions: np.ndarray) -> np.ndarray:
+    """Yaw about the world z axis (degrees, unwrapped over the frames) of (T, 4) wxyz quaternions."""
+    w, x, y, z = np.asarray(quaternions, dtype=float).T
+    return np.degrees(np.unwrap(np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))))
+
+
+def _seed_dirs(result_dir: Path, cells) -> list[Path]:
+    if not (result_dir / "config.yaml").is_file() or not (result_dir / "cells").is_dir():
+        raise ValueError(f"{result_dir} is not a results folder of cc-drake experiment "
+                         "(no config.yaml or cells/)")
+    found = sorted(d for d in result_dir.glob("cells/*/seed_*")
+                   if (d / "best_plan.npy").is_file() and (d / "test_scores.json").is_file())
+    if cells is not None:
+        unknown = sorted(set(cells) - {d.parent.name for d in found})
+        if unknown:
+            raise ValueError(f"cells {unknown}: not finished in {result_dir} (finished: "
+                             f"{sorted({d.parent.name for d in found})})")
+        found = [d for d in found if d.parent.name in set(cells)]
+    if not found:
+        raise ValueError(f"{result_dir}: no finished cell (no best_plan.npy with test_scores.json)")
+    return found
+
+
+def run_turning_check(result_dir, *, cells=None) -> list[dict]:
+    """Displacement and turn of every finished cell's test cubes under its best plan.
+
+    Args:
+        result_dir: a results folder of ``cc-drake experiment`` (or its docs copy).
+        cells: cell folder names to check (e.g. ``["rq4_spinning_friction_mass"]``);
+            ``None`` for every finished cell. Checked before anything is simulated.
+    Returns:
+        One row per cell and seed: ``cell``, ``seed``, ``factor`` (the main factor),
+        ``f1`` (the folder's test F1), ``displacement_m`` (median over the cubes),
+        ``r_displacement`` (factor -> Pearson r of displacement with the factor, for the
+        factors the test set varies), ``turn_deg`` ((group 0, group 1) median turn), and
+        ``r_turn`` (Pearson r of the turn with the main factor).
+    """
+    from cc_drake.experiment.config import load_config
+    from cc_drake.scenarios import read_scenario, sample_object_sets
+    from cc_drake.scene.variation import Variation
+
+    result_dir = Path(result_dir)
+    seed_dirs = _seed_dirs(result_dir, cells)
+    scene = load_config(result_dir / "config.yaml").scene
+    rows = []
+    for seed_dir in seed_dirs:
+        scores = json.loads((seed_dir / "test_scores.json").read_text())
+        test = sample_object_sets(read_scenario(seed_dir / "scenario.yaml")).test
+        plan = np.load(seed_dir / "best_plan.npy")
+        displacement, turn = [], []
+        for factors in test.factors:
+            cube = Variation(factors, scene).run(plan).cube_states
+            position = cube[:, CUBE_POSITION]
+            displacement.append(float(np.linalg.norm(position[-1, :2] - position[0, :2])))
+            yaw = yaw_degrees(cube[:, CUBE_QUATERNION])
+            turn.append(float(abs(yaw[-1] - yaw[0])))
+        values = test.values()  # columns in FACTOR_NAMES order
+        displacement, turn = np.asarray(displacement), np.asarray(turn)
+        labels = np.asarray(test.labels)
+        main = scores["factor"]
+        varied = [name for i, name in enumerate(FACTOR_NAMES) if np.ptp(values[:, i]) > 0]
+        rows.append({
+            "cell": seed_dir.parent.name, "seed": seed_dir.name, "factor": main,
+            "f1": scores["f1"], "displacement_m": float(np.median(displacement)),
+            "r_displacement": {name: _pearson(displacement, values[:, FACTOR_NAMES.index(name)])
+                               for name in varied},
+            "turn_deg": tuple(float(np.median(turn[labels == g])) for g in (0, 1)),
+            "r_turn": _pearson(turn, values[:, FACTOR_NAMES.index(main)]),
+        })
+    return rows
+
+
+def _pearson(a: np.ndarray, b: np.ndarray) -> float | None:
+    """Pearson r, or None when either is constant."""
+    if np.ptp(a) == 0 or np.ptp(b) == 0:
+        return None
+    return float(np.corrcoef(a, b)[0, 1])
+
+
+def format_turning_rows(rows) -> str:
+    """The rows of :func:`run_turning_check` as a markdown table."""
+    def r(value):
+        return "—" if value is None else f"{value:+.2f}"
+
+    lines = ["| cell | seed | test F1 | median displacement (cm) | r(displacement, factor) "
+             "| median turn, group 0 / 1 (deg) | r(turn, main factor) |",
+             "|---|---|---|---|---|---|---|"]
+    for row in rows:
+        correlations = ", ".join(f"{name} {r(value)}" for name, value in row["r_displacement"].items())
+        low, high = row["turn_deg"]
+        lines.append(f"| {row['cell']} | {row['seed']} | {row['f1']:.2f} | "
+                     f"{100 * row['displacement_m']:.1f} | {correlations} | "
+                     f"{low:.1f} / {high:.1f} | {r(row['r_turn'])} |")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,40 @@
+"""The turning check re-simulates a results folder's best plans on the runner's own test cubes."""
+
+import numpy as np
+import pytest
+
+from cc_drake.episode import CUBE_POSITION
+from cc_drake.studies.turning import format_turning_rows, run_turning_check, yaw_degrees
+
+
+def test_yaw_of_a_turn_about_z_is_unwrapped_past_half_a_turn():
+    angles = np.radians([0.0, 90.0, 179.0, 181.0, 270.0])
+    quaternions = np.stack([np.cos(angles / 2), 0 * angles, 0 * angles, np.sin(angles / 2)], axis=1)
+    assert yaw_degrees(quaternions) == pytest.approx([0.0, 90.0, 179.0, 181.0, 270.0])
+
+
+@pytest.mark.slow
+def test_the_check_reproduces_the_runners_test_cubes_and_reports_each_cell(tiny_run):
+    out = tiny_run
+    seed_dir = out / "cells" / "rq1_mass" / "seed_0"
+    (row,) = run_turning_check(out)
+    assert (row["cell"], row["seed"], row["factor"]) == ("rq1_mass", "seed_0", "mass")
+    # the same objects, plan and scene as the runner's test: the same displacements
+    trajectories = np.load(seed_dir / "test_trajectories.npy")
+    moved = np.linalg.norm(trajectories[:, -1, :2] - trajectories[:, 0, :2], axis=1)
+    assert trajectories.shape[2] == CUBE_POSITION.stop - CUBE_POSITION.start
+    assert row["displacement_m"] == pytest.approx(np.median(moved), abs=1e-12)
+    assert list(row["r_displacement"]) == ["mass"]  # the one factor rq1/mass varies
+    assert len(row["turn_deg"]) == 2 and min(row["turn_deg"]) >= 0.0
+    assert "| rq1_mass | seed_0 |" in format_turning_rows([row])
+
+
+def test_bad_folders_and_cells_are_refused_before_any_simulation(tmp_path):
+    with pytest.raises(ValueError, match="is not a results folder"):
+        run_turning_check(tmp_path)
+    (tmp_path / "config.yaml").write_text("rq: rq1\n")
+    (tmp_path / "cells").mkdir()
+    with pytest.raises(ValueError, match="no finished cell"):
+        run_turning_check(tmp_path)
+    with pytest.raises(ValueError, match=r"cells \['rq1_size'\]: not finished"):
+        run_turning_check(tmp_path, cells=["rq1_size"])
