@@ -7,8 +7,9 @@ runner's own objects), the best plan is simulated on each with the folder's scen
 and per cube two numbers are taken from the logged cube state:
 
 - the *displacement*: the distance (m) in the table plane from the first to the last frame;
-- the *turn*: the change (degrees) of the cube's yaw about the world z axis, unwrapped
-  over the episode, from the first to the last frame, as an absolute value.
+- the *turn*: the angle (degrees, 0-180) of the rotation that takes the cube's first
+  orientation to its last; for a cube that stays flat, its change of heading. It is
+  defined for a cube that tips over as well (a heading would not be).
 
 Per cell: the correlation of the displacement with every factor the test set varies, and
 the median turn of each group of the main factor. A results copy under ``docs/results/``
@@ -27,10 +28,10 @@ from cc_drake.episode import CUBE_POSITION, CUBE_QUATERNION
 from cc_drake.factors import FACTOR_NAMES
 
 
-def yaw_degrees(quaternions: np.ndarray) -> np.ndarray:
-    """Yaw about the world z axis (degrees, unwrapped over the frames) of (T, 4) wxyz quaternions."""
-    w, x, y, z = np.asarray(quaternions, dtype=float).T
-    return np.degrees(np.unwrap(np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))))
+def rotation_degrees(q_first: np.ndarray, q_last: np.ndarray) -> float:
+    """The angle (degrees, 0-180) of the rotation between two unit quaternions (wxyz)."""
+    dot = abs(float(np.dot(np.asarray(q_first, dtype=float), np.asarray(q_last, dtype=float))))
+    return float(np.degrees(2.0 * np.arccos(min(1.0, dot))))
 
 
 def _seed_dirs(result_dir: Path, cells) -> list[Path]:
@@ -81,8 +82,7 @@ def run_turning_check(result_dir, *, cells=None) -> list[dict]:
             cube = Variation(factors, scene).run(plan).cube_states
             position = cube[:, CUBE_POSITION]
             displacement.append(float(np.linalg.norm(position[-1, :2] - position[0, :2])))
-            yaw = yaw_degrees(cube[:, CUBE_QUATERNION])
-            turn.append(float(abs(yaw[-1] - yaw[0])))
+            turn.append(rotation_degrees(cube[0, CUBE_QUATERNION], cube[-1, CUBE_QUATERNION]))
         values = test.values()  # columns in FACTOR_NAMES order
         displacement, turn = np.asarray(displacement), np.asarray(turn)
         labels = np.asarray(test.labels)

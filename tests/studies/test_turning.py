@@ -4,13 +4,19 @@ import numpy as np
 import pytest
 
 from cc_drake.episode import CUBE_POSITION
-from cc_drake.studies.turning import format_turning_rows, run_turning_check, yaw_degrees
+from cc_drake.studies.turning import format_turning_rows, rotation_degrees, run_turning_check
 
 
-def test_yaw_of_a_turn_about_z_is_unwrapped_past_half_a_turn():
-    angles = np.radians([0.0, 90.0, 179.0, 181.0, 270.0])
-    quaternions = np.stack([np.cos(angles / 2), 0 * angles, 0 * angles, np.sin(angles / 2)], axis=1)
-    assert yaw_degrees(quaternions) == pytest.approx([0.0, 90.0, 179.0, 181.0, 270.0])
+def test_the_turn_is_the_rotation_angle_between_the_first_and_last_orientation():
+    def about(axis, degrees):
+        half = np.radians(degrees) / 2
+        return np.concatenate([[np.cos(half)], np.sin(half) * np.asarray(axis, dtype=float)])
+
+    identity = about([0, 0, 1], 0.0)
+    assert rotation_degrees(identity, about([0, 0, 1], 30.0)) == pytest.approx(30.0)
+    assert rotation_degrees(identity, about([1, 0, 0], 90.0)) == pytest.approx(90.0)  # tipped over
+    assert rotation_degrees(identity, -about([0, 0, 1], 30.0)) == pytest.approx(30.0)  # q and -q
+    assert rotation_degrees(about([0, 0, 1], 10.0), about([0, 0, 1], 350.0)) == pytest.approx(20.0)
 
 
 @pytest.mark.slow
