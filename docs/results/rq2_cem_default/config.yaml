@@ -1,7 +1,6 @@
 rq: rq2
 planner: cem
 profile: default
-levels: [0, 3, 6]
 seed: 0
 seeds: 1
 scene:
