@@ -166,6 +166,47 @@ def cell_scenarios(out: Path, cells: Iterable[str]) -> dict[str, Any]:
     return scenarios
 
 
+def finished_seed_dirs(result_dir, *, cells: Iterable[str] | None = None,
+                       seeds: Iterable[int] | None = None) -> list[Path]:
+    """The ``cells/<cell>/seed_<k>`` folders of a results folder (or its docs copy) whose
+    search finished (``best_plan.npy`` and ``test_scores.json``), sorted by cell then seed.
+
+    Args:
+        cells: cell folder names to keep (e.g. ``["rq4_spinning_friction_mass"]``);
+            ``None`` for every finished cell.
+        seeds: seed numbers to keep; ``None`` for all.
+    Raises:
+        ValueError: ``result_dir`` has no ``config.yaml`` or ``cells/``, a named cell
+            has no finished seed (the message lists those that do), or nothing is left.
+    """
+    result_dir = Path(result_dir)
+    if not (result_dir / "config.yaml").is_file() or not (result_dir / "cells").is_dir():
+        raise ValueError(f"{result_dir} is not a results folder of cc-drake experiment "
+                         "(no config.yaml or cells/)")
+
+    def seed_number(path: Path) -> int:
+        suffix = path.name.removeprefix("seed_")
+        return int(suffix) if suffix.isdigit() else -1
+
+    found = sorted((d for d in result_dir.glob("cells/*/seed_*")
+                    if (d / "best_plan.npy").is_file() and (d / "test_scores.json").is_file()),
+                   key=lambda d: (d.parent.name, seed_number(d)))
+    if cells is not None:
+        cells = set(cells)
+        unknown = sorted(cells - {d.parent.name for d in found})
+        if unknown:
+            raise ValueError(f"cells {unknown}: not finished in {result_dir} (finished: "
+                             f"{sorted({d.parent.name for d in found})})")
+        found = [d for d in found if d.parent.name in cells]
+    if seeds is not None:
+        seeds = set(seeds)
+        found = [d for d in found if seed_number(d) in seeds]
+    if not found:
+        raise ValueError(f"{result_dir}: no finished cell (no best_plan.npy with "
+                         f"test_scores.json{' for seeds ' + str(sorted(seeds)) if seeds else ''})")
+    return found
+
+
 def _stats(values: Sequence[Any]) -> tuple[float, float]:
     array = np.asarray(values, dtype=float)  # None (a NaN written as null) -> NaN
     return float(array.mean()), float(array.std())

@@ -169,20 +169,19 @@ def run_transfer_check(result_dir, *, steps=(0.001, 0.0005), seeds=None,
     Returns:
         One row per cell, seed and step: ``cell, seed, step_ms, f1, silhouette`` and the
         result at the default step from ``test_scores.json`` (``c_default, s_default``).
+    Raises:
+        ValueError: not a results folder, or no finished cell for those seeds (before
+            anything is simulated).
     """
     import json
-    from pathlib import Path
 
+    from cc_drake.experiment.results import finished_seed_dirs
     from cc_drake.rollout import RolloutEngine
     from cc_drake.scenarios import read_scenario, sample_object_sets
     from cc_drake.scoring import Scorer
 
     rows = []
-    for seed_dir in sorted(Path(result_dir).glob("cells/*/seed_*")):
-        if not (seed_dir / "best_plan.npy").is_file():
-            continue
-        if seeds is not None and int(seed_dir.name.removeprefix("seed_")) not in seeds:
-            continue
+    for seed_dir in finished_seed_dirs(result_dir, seeds=seeds):
         scenario = read_scenario(seed_dir / "scenario.yaml")
         sets = sample_object_sets(scenario)
         plan = np.load(seed_dir / "best_plan.npy")

@@ -34,23 +34,6 @@ def rotation_degrees(q_first: np.ndarray, q_last: np.ndarray) -> float:
     return float(np.degrees(2.0 * np.arccos(min(1.0, dot))))
 
 
-def _seed_dirs(result_dir: Path, cells) -> list[Path]:
-    if not (result_dir / "config.yaml").is_file() or not (result_dir / "cells").is_dir():
-        raise ValueError(f"{result_dir} is not a results folder of cc-drake experiment "
-                         "(no config.yaml or cells/)")
-    found = sorted(d for d in result_dir.glob("cells/*/seed_*")
-                   if (d / "best_plan.npy").is_file() and (d / "test_scores.json").is_file())
-    if cells is not None:
-        unknown = sorted(set(cells) - {d.parent.name for d in found})
-        if unknown:
-            raise ValueError(f"cells {unknown}: not finished in {result_dir} (finished: "
-                             f"{sorted({d.parent.name for d in found})})")
-        found = [d for d in found if d.parent.name in set(cells)]
-    if not found:
-        raise ValueError(f"{result_dir}: no finished cell (no best_plan.npy with test_scores.json)")
-    return found
-
-
 def run_turning_check(result_dir, *, cells=None) -> list[dict]:
     """Displacement and turn of every finished cell's test cubes under its best plan.
 
@@ -66,11 +49,12 @@ def run_turning_check(result_dir, *, cells=None) -> list[dict]:
         ``r_turn`` (Pearson r of the turn with the main factor).
     """
     from cc_drake.experiment.config import load_config
+    from cc_drake.experiment.results import finished_seed_dirs
     from cc_drake.scenarios import read_scenario, sample_object_sets
     from cc_drake.scene.variation import Variation
 
     result_dir = Path(result_dir)
-    seed_dirs = _seed_dirs(result_dir, cells)
+    seed_dirs = finished_seed_dirs(result_dir, cells=cells)
     scene = load_config(result_dir / "config.yaml").scene
     rows = []
     for seed_dir in seed_dirs:

@@ -15,3 +15,8 @@ def test_transfer_check_at_the_runs_own_step_gives_the_runs_test_score(tiny_run)
     assert (row["f1"], row["silhouette"]) == pytest.approx((scores["f1"], scores["silhouette"]))
     assert (row["c_default"], row["s_default"]) == (scores["f1"], scores["silhouette"])
     assert "| rq1_mass | seed_0 | 2 ms |" in format_transfer_rows([row])
+
+
+def test_transfer_check_refuses_a_folder_that_is_not_a_results_folder(tmp_path):
+    with pytest.raises(ValueError, match="is not a results folder"):
+        run_transfer_check(tmp_path)
