@@ -150,6 +150,12 @@ def attach_seed_details(out: Path, rows: Iterable[Mapping[str, Any]]) -> list[di
     return completed
 
 
+def _seed_number(seed_dir: Path) -> int:
+    """k of a ``seed_<k>`` folder (-1 for another name), to sort seeds by number."""
+    suffix = seed_dir.name.removeprefix("seed_")
+    return int(suffix) if suffix.isdigit() else -1
+
+
 def cell_scenarios(out: Path, cells: Iterable[str]) -> dict[str, Any]:
     """Each cell's scenario, read from the ``scenario.yaml`` of its lowest seed that has
     one (the ranges are the same for every seed); cells without one are left out."""
@@ -158,9 +164,7 @@ def cell_scenarios(out: Path, cells: Iterable[str]) -> dict[str, Any]:
     scenarios = {}
     for cell in dict.fromkeys(cells):
         folder = Path(out) / "cells" / cell_folder_name(cell)
-        files = sorted(folder.glob("seed_*/scenario.yaml"),
-                       key=lambda p: int(p.parent.name.removeprefix("seed_"))
-                       if p.parent.name.removeprefix("seed_").isdigit() else -1)
+        files = sorted(folder.glob("seed_*/scenario.yaml"), key=lambda p: _seed_number(p.parent))
         if files:
             scenarios[cell] = read_scenario(files[0])
     return scenarios
@@ -184,13 +188,9 @@ def finished_seed_dirs(result_dir, *, cells: Iterable[str] | None = None,
         raise ValueError(f"{result_dir} is not a results folder of cc-drake experiment "
                          "(no config.yaml or cells/)")
 
-    def seed_number(path: Path) -> int:
-        suffix = path.name.removeprefix("seed_")
-        return int(suffix) if suffix.isdigit() else -1
-
     found = sorted((d for d in result_dir.glob("cells/*/seed_*")
                     if (d / "best_plan.npy").is_file() and (d / "test_scores.json").is_file()),
-                   key=lambda d: (d.parent.name, seed_number(d)))
+                   key=lambda d: (d.parent.name, _seed_number(d)))
     if cells is not None:
         cells = set(cells)
         unknown = sorted(cells - {d.parent.name for d in found})
@@ -200,7 +200,7 @@ def finished_seed_dirs(result_dir, *, cells: Iterable[str] | None = None,
         found = [d for d in found if d.parent.name in cells]
     if seeds is not None:
         seeds = set(seeds)
-        found = [d for d in found if seed_number(d) in seeds]
+        found = [d for d in found if _seed_number(d) in seeds]
     if not found:
         raise ValueError(f"{result_dir}: no finished cell (no best_plan.npy with "
                          f"test_scores.json{' for seeds ' + str(sorted(seeds)) if seeds else ''})")
