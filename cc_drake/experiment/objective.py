@@ -7,13 +7,21 @@ plan's episodes are split with ``RolloutResult.subset`` and scored by the
 evaluation trajectories assigned, R = C + k·S. A failed episode (an all-NaN trajectory)
 makes the scorer return its worst result, never an exception.
 
+The plans of a batch are scored on ``score_workers`` threads (default: the engine's
+workers, at most the local cores). Every plan's score depends on its own episodes only
+and the soft-DTW kernels (ours and tslearn's) release the GIL, so the scores are the
+same as one after another and the paper's tslearn scorer runs 1.7× faster on 2 cores
+(docs/experiments.md).
+
 The objective also keeps the wall time spent simulating and scoring, so the experiment
 can say where its time goes.
 """
 
 from __future__ import annotations
 
+import os
 import time
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -45,11 +53,17 @@ class PlanObjective:
     engine: a :class:`cc_drake.rollout.RolloutEngine` over the fit objects followed by
     the eval objects (built once per cell and seed, reused for every batch). scorer: a
     :class:`cc_drake.scoring.Scorer`. fit_labels (N_fit,), eval_labels (N_eval,): the
-    true groups, 0/1. ``sim_seconds`` / ``score_seconds``: wall time so far; ``last_*``:
-    of the latest call.
+    true groups, 0/1. score_workers: threads that score a batch's plans (default: the
+    engine's ``workers``, at most ``os.cpu_count()``; 1 scores one after another).
+    ``sim_seconds`` / ``score_seconds``: wall time so far; ``last_*``: of the latest call.
     """
 
-    def __init__(self, *, engine, scorer, fit_labels, eval_labels):
+    def __init__(self, *, engine, scorer, fit_labels, eval_labels, score_workers=None):
+        if score_workers is None:
+            score_workers = min(int(getattr(engine, "workers", 1)), os.cpu_count() or 1)
+        if isinstance(score_workers, bool) or not isinstance(score_workers, int) or score_workers < 1:
+            raise ValueError(f"PlanObjective: score_workers must be an integer >= 1, got {score_workers!r}")
+        self.score_workers = score_workers
         self.engine = engine
         self.scorer = scorer
         self.fit_labels = np.asarray(fit_labels, dtype=np.int64)
@@ -84,7 +98,13 @@ class PlanObjective:
         self.last_sim_seconds = time.perf_counter() - start
         self.sim_seconds += self.last_sim_seconds
         start = time.perf_counter()
-        scored = [PlanScore(score=self._score(r), rollout=r) for r in rollouts]
+        workers = min(self.score_workers, len(rollouts))
+        if workers > 1:
+            with ThreadPoolExecutor(workers, thread_name_prefix="score") as pool:
+                scores = list(pool.map(self._score, rollouts))
+        else:
+            scores = [self._score(r) for r in rollouts]
+        scored = [PlanScore(score=s, rollout=r) for s, r in zip(scores, rollouts, strict=True)]
         self.last_score_seconds = time.perf_counter() - start
         self.score_seconds += self.last_score_seconds
         self.n_plans += len(rollouts)

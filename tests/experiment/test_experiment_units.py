@@ -234,6 +234,29 @@ def test_objective_gives_a_failed_episode_the_worst_reward():
     assert np.all(rewards == -0.1) and np.all(info["n_failed"] == 1)
 
 
+@pytest.mark.parametrize("recipe", ["default", "original"])
+def test_objective_scores_a_batch_on_threads_as_one_after_another(recipe):
+    labels = np.array([0, 0, 1, 1])
+    scorer = Scorer() if recipe == "default" else Scorer.original_recipe()
+    plans = np.linspace(0.0, 1.0, 3 * 54).reshape(3, 6, 9)  # three different scores
+    scores = {}
+    for workers in (1, 2):
+        objective = PlanObjective(engine=FakeEngine(8), scorer=scorer, fit_labels=labels,
+                                  eval_labels=labels, score_workers=workers)
+        scores[workers] = [p.score for p in objective.evaluate(plans)]
+    assert len({s.silhouette for s in scores[1]}) == 3
+    for one, threaded in zip(scores[1], scores[2], strict=True):
+        assert (threaded.f1, threaded.silhouette, threaded.reward) == (one.f1, one.silhouette, one.reward)
+        assert np.array_equal(threaded.eval_assignment, one.eval_assignment)
+
+
+def test_objective_refuses_a_bad_number_of_score_workers():
+    labels = np.array([0, 0, 1, 1])
+    with pytest.raises(ValueError, match="score_workers must be an integer >= 1, got 0"):
+        PlanObjective(engine=FakeEngine(8), scorer=Scorer(), fit_labels=labels,
+                      eval_labels=labels, score_workers=0)
+
+
 def _cem_search(directory, *, stop_after=None, n_iterations=6):
     config = resolve_config(rq="rq1", n_iterations=n_iterations, n_plans=4)
     planner = make_planner(config)
