@@ -2,7 +2,9 @@
 
 - :func:`run_scoring_bench` / :func:`format_scoring_bench`: the whole reward for 20 fit +
   20 evaluation trajectories (198, 3), ours against the original's recipe (tslearn
-  soft-DTW k-means γ = 0.5 + hard-DTW silhouette), same data, same run, one thread.
+  soft-DTW k-means γ = 0.5 + hard-DTW silhouette) on tslearn's own soft-DTW kernels, as
+  the original ran it, and on ours (the ``paper`` profile's), same data, same run, one
+  thread.
 - :func:`run_gamma_study` / :func:`format_gamma_study`: how γ, downsampling and the unit
   of length change C and S; the numbers behind ``DEFAULT_GAMMA`` (docs/scoring.md).
 - :func:`synthetic_trajectories`: the data of both, cube paths like the simulator's.
@@ -111,7 +113,10 @@ def _timed_once(scorer: Scorer, data):
 def run_scoring_bench(*, repeats: int = 5, seed: int = 0) -> dict:
     """Time the whole reward on 20 + 20 trajectories (198, 3), ours vs the original.
 
-    Both run on one thread (BLAS limited to 1) after a warm-up (numba compilation or
+    ``original``: the original's recipe as it ran (tslearn's kernels); ``original_ours``:
+    the same recipe on our soft-DTW kernels (what ``--profile paper`` runs), whose scores
+    must equal the original's. ``speedup`` is ours against ``original``,
+    ``kernel_speedup`` ``original`` against ``original_ours``. All run on one thread (BLAS limited to 1) after a warm-up (numba compilation or
     cache load, tslearn's compilation), alternating so that both see the same machine
     load. Wall and process-CPU medians in ms (CPU time is what one core spends, robust
     to other processes on a shared machine), their ratios, and both scores.
@@ -121,7 +126,8 @@ def run_scoring_bench(*, repeats: int = 5, seed: int = 0) -> dict:
     if repeats < 1:
         raise ValueError(f"repeats must be ≥ 1, got {repeats}")
     data = _draw(seed)
-    scorers = {"ours": Scorer(), "original": Scorer.original_recipe()}
+    scorers = {"ours": Scorer(), "original": Scorer.original_recipe(kernels="tslearn"),
+               "original_ours": Scorer.original_recipe()}
     timings = {name: {"wall": [], "cpu": []} for name in scorers}
     results = {}
     with threadpool_limits(limits=1):
@@ -148,6 +154,7 @@ def run_scoring_bench(*, repeats: int = 5, seed: int = 0) -> dict:
     }
     speedup = entries["original"]["median_ms"] / entries["ours"]["median_ms"]
     cpu_speedup = entries["original"]["median_cpu_ms"] / entries["ours"]["median_cpu_ms"]
+    kernel_speedup = entries["original"]["median_cpu_ms"] / entries["original_ours"]["median_cpu_ms"]
     return {
         "n_fit": int(data[0].shape[0]),
         "n_eval": int(data[2].shape[0]),
@@ -157,6 +164,7 @@ def run_scoring_bench(*, repeats: int = 5, seed: int = 0) -> dict:
         **entries,
         "speedup": speedup,
         "cpu_speedup": cpu_speedup,
+        "kernel_speedup": kernel_speedup,
         "targets": {"ours_ms_at_most": 100.0, "speedup_at_least": 15.0},
         "meets_targets": bool(entries["ours"]["median_cpu_ms"] <= 100.0 and cpu_speedup >= 15.0),
     }
@@ -174,15 +182,19 @@ def format_scoring_bench(result: dict) -> str:
     lines = [
         f"scoring: {result['n_fit']} fit + {result['n_eval']} eval trajectories of "
         f"({result['n_frames']}, 3), median of {result['repeats']}, one thread",
-        f"{'recipe':<10} {'wall ms':>9} {'cpu ms':>9} {'C':>6} {'S':>7} {'R':>7}  details",
+        f"{'recipe':<13} {'wall ms':>9} {'cpu ms':>9} {'C':>6} {'S':>7} {'R':>7}  details",
     ]
-    for name in ("ours", "original"):
+    for name in ("ours", "original", "original_ours"):
         entry = result[name]
         lines.append(
-            f"{name:<10} {entry['median_ms']:>9.1f} {entry['median_cpu_ms']:>9.1f} "
+            f"{name:<13} {entry['median_ms']:>9.1f} {entry['median_cpu_ms']:>9.1f} "
             f"{entry['c']:>6.3f} {entry['s']:>7.3f} {entry['r']:>7.3f}  {entry['recipe']}"
             + (f" [degenerate: {entry['degenerate']}]" if entry["degenerate"] else "")
         )
+    lines.append(
+        f"original recipe on our kernels (original_ours, the `paper` profile's scorer): "
+        f"{result['kernel_speedup']:.1f}x cpu faster than on tslearn's"
+    )
     targets = result["targets"]
     lines.append(
         f"speedup {result['cpu_speedup']:.1f}x cpu, {result['speedup']:.1f}x wall "

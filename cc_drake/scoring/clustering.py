@@ -10,10 +10,16 @@ indices 0/1; mapping clusters to the causal groups is the scorer's job
   New trajectories go to the medoid with the smaller divergence.
 - :class:`TimeSeriesKMeansClustering` (fidelity): the original system's tslearn
   ``TimeSeriesKMeans(n_clusters=2, metric="softdtw", gamma=0.5, max_iter=100,
-  max_iter_barycenter=5, random_state=0)``: soft-DTW barycentres, ~1.5-2 s per fit.
+  max_iter_barycenter=5, random_state=0)``: soft-DTW barycentres. tslearn runs the
+  algorithm (initialisation, iterations, empty-cluster retries, scipy's L-BFGS-B); its two
+  soft-DTW kernels are ours (:mod:`cc_drake.scoring.divergence`,
+  :mod:`cc_drake.scoring.barycenter`), which give the same values to ~1e-12 and make a
+  fit ≈ 2.5× faster (``kernels="tslearn"`` keeps tslearn's own).
 """
 
 from __future__ import annotations
+
+import functools
 
 import numpy as np
 
@@ -137,6 +143,9 @@ class TimeSeriesKMeansClustering:
 
     After :meth:`fit`: ``labels_`` (N,) and ``model_`` (the fitted tslearn estimator).
     tslearn assigns by the raw sdtw to the barycentres, as the original did.
+    kernels: ``"cc_drake"`` (default) computes the sdtw matrices and the barycentre
+    objective with this package's kernels, ``"tslearn"`` with tslearn's; the partitions
+    are the same (tests/scoring/test_scoring_barycenter.py).
     """
 
     def __init__(
@@ -146,18 +155,21 @@ class TimeSeriesKMeansClustering:
         max_iter: int = 100,
         max_iter_barycenter: int = 5,
         random_state: int = 0,
+        kernels: str = "cc_drake",
     ):
+        if kernels not in ("cc_drake", "tslearn"):
+            raise ValueError(f'kernels must be "cc_drake" or "tslearn", got {kernels!r}')
         self.gamma = gamma
         self.max_iter = max_iter
         self.max_iter_barycenter = max_iter_barycenter
         self.random_state = random_state
+        self.kernels = kernels
 
     def fit(self, trajectories) -> TimeSeriesKMeansClustering:
         """Fit on trajectories (N, T, d), N ≥ 2, finite; ClusteringFailed if one cluster."""
-        from tslearn.clustering import TimeSeriesKMeans  # imported here: it costs ~1 s
-        from tslearn.clustering.utils import EmptyClusterError
+        from tslearn.clustering.utils import EmptyClusterError  # imported here: costs ~1 s
 
-        self.model_ = TimeSeriesKMeans(
+        self.model_ = _kmeans_class(self.kernels)(
             n_clusters=2,
             metric="softdtw",
             metric_params={"gamma": float(self.gamma)},
@@ -178,3 +190,28 @@ class TimeSeriesKMeansClustering:
     def predict(self, trajectories) -> np.ndarray:
         """Cluster (M,) of each trajectory (M, T, d)."""
         return np.asarray(self.model_.predict(np.asarray(trajectories, np.float64)), np.int64)
+
+
+@functools.cache
+def _kmeans_class(kernels: str):
+    """tslearn's ``TimeSeriesKMeans`` or, for ``"cc_drake"``, the same class with its two
+    soft-DTW steps (distances to the centres; each centre's barycentre) on our kernels.
+    Only the soft-DTW metric is used here; both overrides keep tslearn's arguments."""
+    from tslearn.clustering import TimeSeriesKMeans
+
+    if kernels == "tslearn":
+        return TimeSeriesKMeans
+
+    from cc_drake.scoring.barycenter import soft_dtw_barycenter
+
+    class SoftDTWKMeans(TimeSeriesKMeans):
+        def _transform(self, X):
+            return soft_dtw_matrix(X, self.cluster_centers_, gamma=self.metric_params["gamma"])
+
+        def _update_centroids(self, X):
+            for k in range(self.n_clusters):
+                self.cluster_centers_[k] = soft_dtw_barycenter(
+                    X[self.labels_ == k], gamma=self.metric_params["gamma"],
+                    init=self.cluster_centers_[k], max_iter=self.max_iter_barycenter)
+
+    return SoftDTWKMeans

@@ -16,6 +16,7 @@ a count in ``Scorer.degenerate_counts``. Wrong shapes or labels raise ValueError
 from __future__ import annotations
 
 import dataclasses
+import threading
 from dataclasses import dataclass
 
 import numpy as np
@@ -80,7 +81,7 @@ class Scorer:
     """Scores plans: ``score(fit_trajectories, fit_labels, eval_trajectories, eval_labels)``.
 
     gamma: soft-DTW γ in m² (for trajectories in metres). clustering: "kmedoids" (fast,
-    default) or "tslearn" (the original's soft-DTW k-means, ~1.5 s). silhouette:
+    default) or "tslearn" (the original's soft-DTW k-means, ~0.5 s). silhouette:
     "divergence" (the soft-DTW divergence) or "dtw" (hard DTW, as the original).
     silhouette_weight: k in R = C + k·S. downsample: average every `downsample`
     consecutive frames before scoring (1: off). resolution: positions are rounded to
@@ -89,8 +90,11 @@ class Scorer:
     few micrometres that depend on its weight, so without it a plan that never
     touches the cubes "separates" light from heavy by sinking depth alone (C = 1,
     S = 0.95 seen); rounded, such cubes are identical and score the worst result.
-    ``degenerate_counts`` counts the
-    degenerate results by reason; ``n_scored`` counts all results.
+    kernels: the soft-DTW kernels of the "tslearn" clustering, ``"cc_drake"`` (default,
+    ≈ 2× faster) or ``"tslearn"``; the scores are the same, so it is not part of
+    :class:`ScorerConfig`. ``degenerate_counts`` counts the degenerate results by
+    reason; ``n_scored`` counts all results. ``score`` may be called from several
+    threads at once (the counters are locked).
 
     >>> t = np.linspace(0.0, 1.0, 30)[None, :, None]
     >>> rng = np.random.default_rng(0)
@@ -111,7 +115,10 @@ class Scorer:
         silhouette_weight: float = 0.1,
         downsample: int = 1,
         resolution: float = DEFAULT_RESOLUTION,
+        kernels: str = "cc_drake",
     ):
+        if kernels not in ("cc_drake", "tslearn"):
+            raise ValueError(f'kernels must be "cc_drake" or "tslearn", got {kernels!r}')
         config = ScorerConfig(gamma=gamma, clustering=clustering, silhouette=silhouette,
                               silhouette_weight=silhouette_weight, downsample=downsample,
                               resolution=resolution)  # validates every argument
@@ -121,18 +128,30 @@ class Scorer:
         self.silhouette_weight = float(config.silhouette_weight)
         self.downsample = int(config.downsample)
         self.resolution = float(config.resolution)
+        self.kernels = kernels
+        self._count_lock = threading.Lock()
         self.degenerate_counts: dict[str, int] = dict.fromkeys(DEGENERATE_REASONS, 0)
         self.n_scored = 0
 
-    @classmethod
-    def from_config(cls, config: ScorerConfig) -> Scorer:
-        """The scorer of a :class:`~cc_drake.scoring.config.ScorerConfig`."""
-        return cls(**dataclasses.asdict(config))
+    def __getstate__(self) -> dict:
+        state = self.__dict__.copy()
+        del state["_count_lock"]  # a lock does not pickle; a copy gets its own
+        return state
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state)
+        self._count_lock = threading.Lock()
 
     @classmethod
-    def original_recipe(cls, *, silhouette_weight: float = 0.1) -> Scorer:
+    def from_config(cls, config: ScorerConfig, *, kernels: str = "cc_drake") -> Scorer:
+        """The scorer of a :class:`~cc_drake.scoring.config.ScorerConfig`."""
+        return cls(**dataclasses.asdict(config), kernels=kernels)
+
+    @classmethod
+    def original_recipe(cls, *, silhouette_weight: float = 0.1, kernels: str = "cc_drake") -> Scorer:
         """The original system's scoring: tslearn soft-DTW k-means, γ 0.5, DTW silhouette."""
-        return cls.from_config(ScorerConfig.original(silhouette_weight=silhouette_weight))
+        return cls.from_config(ScorerConfig.original(silhouette_weight=silhouette_weight),
+                               kernels=kernels)
 
     def score(self, fit_trajectories, fit_labels, eval_trajectories, eval_labels) -> ScoreResult:
         """R for fit (N, T, d) + labels (N,) and evaluation (M, T, d) + labels (M,).
@@ -146,11 +165,13 @@ class Scorer:
                 f"fit and eval trajectories differ in shape (T, d): "
                 f"{fit_x.shape[1:]} vs {eval_x.shape[1:]}"
             )
-        self.n_scored += 1
+        with self._count_lock:
+            self.n_scored += 1
         try:
             return self._score(fit_x, fit_z, eval_x, eval_z)
         except _Degenerate as worst:
-            self.degenerate_counts[worst.reason] += 1
+            with self._count_lock:
+                self.degenerate_counts[worst.reason] += 1
             return ScoreResult(
                 f1=0.0,
                 silhouette=-1.0,
@@ -189,7 +210,7 @@ class Scorer:
         set's sdtw matrix (M, M) when the silhouette needs it (else None)."""
         if self.clustering == "tslearn":
             try:
-                q = TimeSeriesKMeansClustering(gamma=self.gamma).fit(fit_x)
+                q = TimeSeriesKMeansClustering(gamma=self.gamma, kernels=self.kernels).fit(fit_x)
             except ClusteringFailed as error:
                 raise _Degenerate(ONE_CLUSTER) from error
             eval_sdtw = None

@@ -127,7 +127,8 @@ def test_scorer_config_covers_every_scorer_argument():
     import inspect
 
     arguments = inspect.signature(Scorer.__init__).parameters
-    assert {f.name for f in dataclasses.fields(ScorerConfig)} == set(arguments) - {"self"}
+    # kernels picks how the same scores are computed (like the rollout backend): not config
+    assert {f.name for f in dataclasses.fields(ScorerConfig)} == set(arguments) - {"self", "kernels"}
     for field in dataclasses.fields(ScorerConfig):  # the config's defaults are the scorer's
         assert field.default == arguments[field.name].default, field.name
 

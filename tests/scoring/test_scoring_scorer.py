@@ -217,6 +217,7 @@ def test_wrong_input_raises_value_error_naming_the_problem(change, message):
         ({"downsample": 0}, "downsample"),
         ({"downsample": 1.5}, "downsample"),
         ({"downsample": np.inf}, "downsample"),
+        ({"kernels": "numpy"}, "kernels"),
     ],
 )
 def test_bad_scorer_settings_raise(kwargs, message):
@@ -228,6 +229,18 @@ def test_original_recipe_settings():
     scorer = Scorer.original_recipe()
     assert (scorer.gamma, scorer.clustering, scorer.silhouette) == (0.5, "tslearn", "dtw")
     assert scorer.silhouette_weight == 0.1
+    assert Scorer.original_recipe(kernels="tslearn").kernels == "tslearn"
+
+
+def test_a_scorer_pickles_with_its_counts():
+    import pickle
+
+    scorer = Scorer()
+    scorer.score(*_draw(5))
+    copy = pickle.loads(pickle.dumps(scorer))
+    assert copy.n_scored == 1
+    copy.score(*_draw(5))
+    assert (copy.n_scored, scorer.n_scored) == (2, 1)
 
 
 def test_micrometre_differences_below_the_resolution_do_not_separate():
