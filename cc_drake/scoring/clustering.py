@@ -14,7 +14,7 @@ indices 0/1; mapping clusters to the causal groups is the scorer's job
   algorithm (initialisation, iterations, empty-cluster retries, scipy's L-BFGS-B); its two
   soft-DTW kernels are ours (:mod:`cc_drake.scoring.divergence`,
   :mod:`cc_drake.scoring.barycenter`), which give the same values to ~1e-12 and make a
-  fit ≈ 2.5× faster (``kernels="tslearn"`` keeps tslearn's own).
+  fit ≈ 2× faster (``kernels="tslearn"`` keeps tslearn's own).
 """
 
 from __future__ import annotations
