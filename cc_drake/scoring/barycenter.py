@@ -5,11 +5,11 @@ its time in tslearn's barycentre step: scipy's L-BFGS-B on this objective, for 5
 iterations per cluster and k-means step. :func:`soft_dtw_barycenter` runs the same
 optimisation (same start, same scipy call, same tolerance and iteration limit) on
 :func:`barycenter_objective`, which gives tslearn's value and gradient to ~1e-12 in about
-a quarter of the time, so the paper profile's scores are unchanged and computed faster
+half the time (2.1× faster, measured under load), so the paper profile's scores are unchanged and computed faster
 (tests/scoring/test_scoring_barycenter.py, docs/scoring.md).
 
-The gradient is Cuturi & Blondel's (2017) backward recursion over the alignment matrix
-E (T_z, T_x) of each series: ``∂sdtw/∂Z_i = Σ_j E[i, j] · 2 (Z_i - X_j)``. Row by row,
+The gradient is Cuturi & Blondel's (2017) backward recursion over the soft alignment
+A (T_z, T_x) of each series: ``∂sdtw/∂Z_i = Σ_j A[i, j] · 2 (Z_i - X_j)``. Row by row,
 the three transition weights of every cell depend only on the accumulated costs R, so
 they are computed for the whole row first (a loop the compiler vectorises; every
 exponent is ≤ 0 because a soft minimum is ≤ each of its arguments), and only the linear
