@@ -5,15 +5,15 @@ its time in tslearn's barycentre step: scipy's L-BFGS-B on this objective, for 5
 iterations per cluster and k-means step. :func:`soft_dtw_barycenter` runs the same
 optimisation (same start, same scipy call, same tolerance and iteration limit) on
 :func:`barycenter_objective`, which gives tslearn's value and gradient to ~1e-12 in about
-half the time (2.1× faster, measured under load), so the paper profile's scores are unchanged and computed faster
-(tests/scoring/test_scoring_barycenter.py, docs/scoring.md).
+half the time (2.1× faster, measured under load), so the paper profile's scores are
+unchanged and computed faster (tests/scoring/test_scoring_barycenter.py, docs/scoring.md).
 
 The gradient is Cuturi & Blondel's (2017) backward recursion over the soft alignment
 A (T_z, T_x) of each series: ``∂sdtw/∂Z_i = Σ_j A[i, j] · 2 (Z_i - X_j)``. Row by row,
-the three transition weights of every cell depend only on the accumulated costs R, so
-they are computed for the whole row first (a loop the compiler vectorises; every
+the three transition weights of every cell depend only on the forward pass, so they are
+computed for the whole row first (a loop with no dependency between cells; every
 exponent is ≤ 0 because a soft minimum is ≤ each of its arguments), and only the linear
-recursion of E runs cell after cell.
+recursion of A runs cell after cell.
 """
 
 from __future__ import annotations
@@ -75,7 +75,7 @@ def _alignment(D, R0, E, A, weights, inv_e, inv_gamma):
     for i in range(n_rows, 0, -1):
         for j in range(1, n_cols + 2):
             inv_e[here, j] = 1.0 / E[i, j]
-        for j in range(1, n_cols + 1):  # the row's weights first: no dependency between cells
+        for j in range(1, n_cols + 1):  # the row's weights first: independent of each other
             r0, e = R0[i, j], E[i, j]
             weights[0, j] = _exp_nonpositive((R0[i + 1, j] - r0 - D[i + 1, j]) * inv_gamma) * (
                 e * inv_e[below, j])
