@@ -15,6 +15,7 @@ def _trajectory_sets(seed, n_per_group=5):
     return fit
 
 
+@pytest.mark.slow  # the first one compiles tslearn's soft-DTW kernels (~20-60 s)
 @pytest.mark.parametrize("gamma", [0.5, 1e-2, 1e-4])
 @pytest.mark.parametrize(("length", "other", "dim"), [(1, 1, 1), (7, 11, 1), (30, 20, 3)])
 def test_objective_equals_tslearn_on_random_data(gamma, length, other, dim):
@@ -30,6 +31,7 @@ def test_objective_equals_tslearn_on_random_data(gamma, length, other, dim):
     assert np.max(np.abs(gradient.ravel() - expected_gradient)) <= 1e-10 * scale
 
 
+@pytest.mark.slow  # tslearn's compilation, as above
 @pytest.mark.parametrize("gamma", [0.5, 1e-3])
 def test_objective_equals_tslearn_on_trajectories(gamma):
     X = _trajectory_sets(0)
@@ -54,6 +56,7 @@ def test_gradient_matches_finite_differences():
         assert gradient[index] == pytest.approx(numeric, rel=1e-6)
 
 
+@pytest.mark.slow  # tslearn's compilation, as above
 def test_barycenter_equals_tslearn():
     X = _trajectory_sets(1)
     init = X[0].copy()
