@@ -134,11 +134,7 @@ def barycenter_objective(Z, X, *, gamma: float, weights=None):
     >>> grad.shape
     (2, 1)
     """
-    gamma = _check_gamma(gamma)
-    X = _check_set(X, "X")
-    Z = _check_set(np.asarray(Z, dtype=np.float64)[None], "Z")[0]
-    _check_same_dim(Z[None], X)
-    weights = _weights(weights, X.shape[0])
+    Z, X, gamma, weights = _validated(Z, "Z", X, gamma, weights)
     gradient = np.empty_like(Z)
     value = _objective(Z, X, weights, gamma, gradient)
     return float(value), gradient
@@ -155,13 +151,9 @@ def soft_dtw_barycenter(X, *, gamma: float, init, max_iter: int, tol: float = 1e
     """
     from scipy.optimize import minimize
 
-    gamma = _check_gamma(gamma)
-    X = _check_set(X, "X")
-    init = _check_set(np.asarray(init, dtype=np.float64)[None], "init")[0]
-    _check_same_dim(init[None], X)
+    init, X, gamma, weights = _validated(init, "init", X, gamma, weights)
     if max_iter <= 0:
         return init.copy()
-    weights = _weights(weights, X.shape[0])
     shape = init.shape
 
     def objective(flat):
@@ -173,6 +165,16 @@ def soft_dtw_barycenter(X, *, gamma: float, init, max_iter: int, tol: float = 1e
     result = minimize(objective, init.ravel(), method="L-BFGS-B", tol=tol, jac=True,
                       options={"maxiter": max_iter})
     return result.x.reshape(shape)
+
+
+def _validated(Z, name: str, X, gamma, weights):
+    """(Z (T, d), X (N, S, d), γ, weights (N,)) as float64, checked; ValueError naming
+    the argument otherwise."""
+    gamma = _check_gamma(gamma)
+    X = _check_set(X, "X")
+    Z = _check_set(np.asarray(Z, dtype=np.float64)[None], name)[0]
+    _check_same_dim(Z[None], X)
+    return Z, X, gamma, _weights(weights, X.shape[0])
 
 
 def _weights(weights, n: int) -> np.ndarray:

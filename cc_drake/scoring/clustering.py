@@ -40,6 +40,13 @@ __all__ = [
 ]
 
 
+def check_kernels(kernels: str) -> str:
+    """``kernels`` if it is "cc_drake" or "tslearn", else ValueError naming it."""
+    if kernels not in ("cc_drake", "tslearn"):
+        raise ValueError(f'kernels must be "cc_drake" or "tslearn", got {kernels!r}')
+    return kernels
+
+
 class ClusteringFailed(RuntimeError):
     """The clustering found fewer than two non-empty clusters."""
 
@@ -157,8 +164,7 @@ class TimeSeriesKMeansClustering:
         random_state: int = 0,
         kernels: str = "cc_drake",
     ):
-        if kernels not in ("cc_drake", "tslearn"):
-            raise ValueError(f'kernels must be "cc_drake" or "tslearn", got {kernels!r}')
+        check_kernels(kernels)
         self.gamma = gamma
         self.max_iter = max_iter
         self.max_iter_barycenter = max_iter_barycenter

@@ -26,6 +26,7 @@ from cc_drake.scoring.clustering import (
     ClusteringFailed,
     KMedoidsClustering,
     TimeSeriesKMeansClustering,
+    check_kernels,
     map_clusters_to_groups,
 )
 from cc_drake.scoring.config import DEFAULT_RESOLUTION, ScorerConfig
@@ -117,8 +118,7 @@ class Scorer:
         resolution: float = DEFAULT_RESOLUTION,
         kernels: str = "cc_drake",
     ):
-        if kernels not in ("cc_drake", "tslearn"):
-            raise ValueError(f'kernels must be "cc_drake" or "tslearn", got {kernels!r}')
+        check_kernels(kernels)
         config = ScorerConfig(gamma=gamma, clustering=clustering, silhouette=silhouette,
                               silhouette_weight=silhouette_weight, downsample=downsample,
                               resolution=resolution)  # validates every argument
