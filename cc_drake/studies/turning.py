@@ -1,7 +1,7 @@
 """How far the best plans of a results folder slide and turn their test cubes.
 
-Behind the RQ4 paragraph of docs/results.md: with spinning friction as the main factor
-the plans found split the cubes by the secondary factor. For every cell and seed of a
+Behind the RQ4 and RQ5 paragraphs of docs/results.md: with spinning friction as the main
+factor the plans found split the cubes by the other factors that vary. For every cell and seed of a
 results folder, the seed's test objects are drawn again from its ``scenario.yaml`` (the
 runner's own objects), the best plan is simulated on each with the folder's scene config,
 and per cube two numbers are taken from the logged cube state:
@@ -42,11 +42,13 @@ def run_turning_check(result_dir, *, cells=None) -> list[dict]:
         cells: cell folder names to check (e.g. ``["rq4_spinning_friction_mass"]``);
             ``None`` for every finished cell. Checked before anything is simulated.
     Returns:
-        One row per cell and seed: ``cell``, ``seed``, ``factor`` (the main factor),
-        ``f1`` (the folder's test F1), ``displacement_m`` (median over the cubes),
+        One row per cell and seed: ``cell``, ``seed``, ``factor`` (the main factor; an
+        RQ5 cell's by :func:`clustered_factor`), ``f1`` (the folder's test F1),
+        ``displacement_m`` (median over the cubes),
         ``r_displacement`` (factor -> Pearson r of displacement with the factor, for the
         factors the test set varies), ``turn_deg`` ((group 0, group 1) median turn), and
-        ``r_turn`` (Pearson r of the turn with the main factor).
+        ``r_turn`` (Pearson r of the turn with the main factor; None for an RQ5 cell that
+        clusters by two factors).
     """
     from cc_drake.experiment.config import load_config
     from cc_drake.experiment.results import finished_seed_dirs
@@ -59,7 +61,9 @@ def run_turning_check(result_dir, *, cells=None) -> list[dict]:
     rows = []
     for seed_dir in seed_dirs:
         scores = json.loads((seed_dir / "test_scores.json").read_text())
-        test = sample_object_sets(read_scenario(seed_dir / "scenario.yaml")).test
+        scenario = read_scenario(seed_dir / "scenario.yaml")
+        main, clustered = clustered_factor(scenario, scores.get("factor", ""))
+        test = sample_object_sets(scenario).test
         plan = np.load(seed_dir / "best_plan.npy")
         displacement, turn = [], []
         for factors in test.factors:
@@ -70,17 +74,35 @@ def run_turning_check(result_dir, *, cells=None) -> list[dict]:
         values = test.values()  # columns in FACTOR_NAMES order
         displacement, turn = np.asarray(displacement), np.asarray(turn)
         labels = np.asarray(test.labels)
-        main = scores["factor"]
         varied = [name for i, name in enumerate(FACTOR_NAMES) if np.ptp(values[:, i]) > 0]
         rows.append({
-            "cell": seed_dir.parent.name, "seed": seed_dir.name, "factor": main,
+            "cell": seed_dir.parent.name, "seed": seed_dir.name, "factor": clustered,
             "f1": scores["f1"], "displacement_m": float(np.median(displacement)),
             "r_displacement": {name: _pearson(displacement, values[:, FACTOR_NAMES.index(name)])
                                for name in varied},
             "turn_deg": tuple(float(np.median(turn[labels == g])) for g in (0, 1)),
-            "r_turn": _pearson(turn, values[:, FACTOR_NAMES.index(main)]),
+            "r_turn": None if main is None else _pearson(turn, values[:, FACTOR_NAMES.index(main)]),
         })
     return rows
+
+
+def clustered_factor(scenario, recorded: str = "") -> tuple[str | None, str]:
+    """The factor a cell clusters by: (the one factor or None, its name for a table).
+
+    ``recorded`` is the test scores' ``factor`` (RQ1-RQ4's main factor). An RQ5 cell
+    records none: its groups are conditions on a causal model (``when``), and the factors
+    it clusters by are those whose range differs between the two groups, one (C6:
+    spinning friction) or several (C4: lateral and spinning friction, named "a+b", with
+    no single factor to correlate the turn with).
+    """
+    if recorded:
+        return recorded, recorded
+    first, second = (group.when for group in scenario.groups)
+    names = [name for name in FACTOR_NAMES
+             if (name in first or name in second) and first.get(name) != second.get(name)]
+    if not names:
+        raise ValueError(f"{scenario.name}: no factor tells its two groups apart")
+    return (names[0] if len(names) == 1 else None), "+".join(names)
 
 
 def _pearson(a: np.ndarray, b: np.ndarray) -> float | None:

@@ -44,3 +44,13 @@ def test_bad_folders_and_cells_are_refused_before_any_simulation(tmp_path):
         run_turning_check(tmp_path)
     with pytest.raises(ValueError, match=r"cells \['rq1_size'\]: not finished"):
         run_turning_check(tmp_path, cells=["rq1_size"])
+
+
+def test_an_rq5_cell_clusters_by_the_factors_its_groups_differ_in():
+    from cc_drake.scenarios import get_scenario
+    from cc_drake.studies.turning import clustered_factor
+
+    assert clustered_factor(get_scenario("rq5/C6")) == ("spinning_friction", "spinning_friction")
+    assert clustered_factor(get_scenario("rq5/C1")) == ("gravity", "gravity")
+    assert clustered_factor(get_scenario("rq5/C4")) == (None, "lateral_friction+spinning_friction")
+    assert clustered_factor(get_scenario("rq1/mass"), "mass") == ("mass", "mass")
