@@ -1,10 +1,10 @@
 """How far the best plans of a results folder slide and turn their test cubes.
 
 Behind the RQ4 and RQ5 paragraphs of docs/results.md: with spinning friction as the main
-factor the plans found split the cubes by the other factors that vary. For every cell and seed of a
-results folder, the seed's test objects are drawn again from its ``scenario.yaml`` (the
-runner's own objects), the best plan is simulated on each with the folder's scene config,
-and per cube two numbers are taken from the logged cube state:
+factor the plans found split the cubes by the other factors that vary. For every cell and
+seed of a results folder, the seed's test objects are drawn again from its
+``scenario.yaml`` (the runner's own objects), the best plan is simulated on each with the
+folder's scene config, and per cube two numbers are taken from the logged cube state:
 
 - the *displacement*: the distance (m) in the table plane from the first to the last frame;
 - the *turn*: the angle (degrees, 0-180) of the rotation that takes the cube's first
@@ -62,7 +62,7 @@ def run_turning_check(result_dir, *, cells=None) -> list[dict]:
     for seed_dir in seed_dirs:
         scores = json.loads((seed_dir / "test_scores.json").read_text())
         scenario = read_scenario(seed_dir / "scenario.yaml")
-        main, clustered = clustered_factor(scenario, scores.get("factor", ""))
+        main, clustered = clustered_factor(scenario, scores["factor"])
         test = sample_object_sets(scenario).test
         plan = np.load(seed_dir / "best_plan.npy")
         displacement, turn = [], []
