@@ -14,6 +14,8 @@ from cc_drake.episode import FRAME_PERIOD
 
 LINK_DRAG_MODELS = ("exact", "joint", "none")
 SPINNING_MODELS = ("table", "per_contact")
+CUBE_CONTACT_MODELS = ("hydroelastic", "point", "spheres")
+FINGER_STAGE_MODELS = ("hulls", "lower", "none")
 
 
 def default_plant_config() -> MultibodyPlantConfig:
@@ -31,8 +33,7 @@ class SceneConfig:
 
     Attributes:
         plant: Drake's own plant settings; ``time_step`` must divide the 4 ms frame.
-            The torque law is evaluated at every plant step (at the default 4 ms, once
-            per frame, as in the original).
+            The torque law runs once per 4 ms frame, as in the original (``hold_torque``).
         spinning_friction: add the spinning-friction system (SPEC §4). Off, the
             ``spinning_friction`` factor has no effect.
         spinning_model: ``"table"`` (the table's spin resistance from the cube's net
@@ -43,12 +44,26 @@ class SceneConfig:
             :class:`~cc_drake.systems.link_drag.LinkDrag` system), ``"joint"`` (a
             joint damping fitted to it, in the torque law: no Python in the loop) or
             ``"none"`` (docs/fidelity.md measures all three).
+        cube_contact: how the cube touches the stage: ``"hydroelastic"`` (a compliant
+            hydroelastic box on the rigid table: a pressure patch), ``"point"`` (Drake's
+            point contact of the box) or ``"spheres"`` (point contacts of small spheres
+            at the corners and face centres: a cube lying flat rests on its face centre
+            alone, as Bullet's does). The fingers touch the box by point contact in all.
+        hold_torque: hold the torque law's output for the original's 4 ms control step
+            when the plant step is finer (:mod:`cc_drake.systems.torque_hold`); off, the
+            law is evaluated at every plant step. At a 4 ms step both are the same.
+        finger_stage: the finger geometry that touches the table and the arena: a copy
+            of every link hull (``"hulls"``), of the lower links' hulls only
+            (``"lower"``: the upper and middle links never reach the table), or none.
     """
 
     plant: MultibodyPlantConfig = dataclasses.field(default_factory=default_plant_config)
     spinning_friction: bool = True
     spinning_model: str = "table"
     link_drag: str = "joint"
+    cube_contact: str = "hydroelastic"
+    hold_torque: bool = True
+    finger_stage: str = "hulls"
 
     def __post_init__(self) -> None:
         self.validate()
@@ -69,6 +84,12 @@ class SceneConfig:
         if self.link_drag not in LINK_DRAG_MODELS:
             raise ValueError(f"SceneConfig: link_drag = {self.link_drag!r} is unknown; "
                              f"choose one of {list(LINK_DRAG_MODELS)}")
+        if self.cube_contact not in CUBE_CONTACT_MODELS:
+            raise ValueError(f"SceneConfig: cube_contact = {self.cube_contact!r} is unknown; "
+                             f"choose one of {list(CUBE_CONTACT_MODELS)}")
+        if self.finger_stage not in FINGER_STAGE_MODELS:
+            raise ValueError(f"SceneConfig: finger_stage = {self.finger_stage!r} is unknown; "
+                             f"choose one of {list(FINGER_STAGE_MODELS)}")
         step = self.plant.time_step
         if not (step > 0 and np.isfinite(step)):
             raise ValueError(f"SceneConfig: plant.time_step = {step!r} must be > 0")

@@ -45,6 +45,8 @@ from __future__ import annotations
 
 import re
 
+import numpy as np
+
 from pydrake.geometry import (
     CollisionFilterDeclaration,
     GeometrySet,
@@ -59,7 +61,7 @@ from pydrake.multibody.tree import SpatialInertia
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import Adder
 
-from cc_drake.episode import START_POSITIONS
+from cc_drake.episode import FRAME_PERIOD, START_POSITIONS
 from cc_drake.factors import Factors
 from cc_drake.models import STAGE_URL, TRIFINGER_URL, configure_parser, model_path
 from cc_drake.scene.config import SceneConfig
@@ -67,12 +69,22 @@ from cc_drake.scene.friction import drake_coefficients, spinning_pairs
 from cc_drake.systems.link_drag import LinkDrag
 from cc_drake.systems.spinning_friction import SpinningFriction
 from cc_drake.systems.table_spinning_friction import MakeTableSpinningFriction
+from cc_drake.systems.torque_hold import TorqueHold
 from cc_drake.systems.torque_law import MakeFingerTorqueLaw, TorqueLawGains
 
 START_HEIGHT = 0.0325
 """Height (m) of the cube's centre at the start. The original starts every cube where
 CausalWorld's default 0.065 m cube rests, whatever its size: a smaller cube drops
 onto the table (0.05 m: 7.5 mm, ~40 ms); see :func:`start_height` for larger ones."""
+
+CUBE_SPHERE_RADIUS = 0.001
+"""Radius (m) of the contact spheres of ``SceneConfig(cube_contact="spheres")``."""
+CUBE_FACE_PROUD = 0.0002
+"""How far (m) a face-centre sphere stands out of the face."""
+CUBE_SPHERE_STIFFNESS = 1e5
+"""Point-contact stiffness (N/m) of the cube's spheres."""
+CUBE_SPHERE_DISSIPATION = 10.0
+"""Hunt–Crossley dissipation (s/m) of the cube's spheres (the box's)."""
 
 STAGE_COPY_SUFFIX = "::stage"
 """Name suffix of the finger collision geometries that touch only the stage."""
@@ -90,7 +102,7 @@ def start_height(size: float) -> float:
     return max(START_HEIGHT, size / 2.0)
 
 
-def cube_model_text(*, size: float) -> str:
+def cube_model_text(*, size: float, contact: str = "hydroelastic") -> str:
     """The cube's SDF (``cube.sdf``) with another edge length (m).
 
     >>> "0.05 0.05 0.05" in cube_model_text(size=0.05)
@@ -100,6 +112,11 @@ def cube_model_text(*, size: float) -> str:
     text, boxes = re.subn(r"<size>[^<]*</size>", f"<size>{size!r} {size!r} {size!r}</size>", text)
     if boxes != 2:
         raise RuntimeError(f"cube.sdf: expected 2 box sizes, found {boxes}")
+    if contact in ("point", "spheres"):
+        text, tags = re.subn(r"\s*<drake:(compliant_hydroelastic/|hydroelastic_modulus>[^<]*"
+                             r"</drake:hydroelastic_modulus)>", "", text)
+        if tags != 2:
+            raise RuntimeError(f"cube.sdf: expected 2 hydroelastic tags, found {tags}")
     return text
 
 
@@ -131,9 +148,12 @@ class CubeScene:
         configure_parser(parser)
         (self.robot,) = parser.AddModels(url=TRIFINGER_URL)
         (self.stage,) = parser.AddModels(url=STAGE_URL)
-        (self.cube,) = parser.AddModelsFromString(cube_model_text(size=factors.size), "sdf")
+        (self.cube,) = parser.AddModelsFromString(cube_model_text(
+            size=factors.size, contact=self.config.cube_contact), "sdf")
         self.plant, self.scene_graph = plant, scene_graph
         stage_copies = self._CopyFingerGeometries()
+        self._cube_spheres = (self._AddCubeSpheres(factors.size)
+                              if self.config.cube_contact == "spheres" else [])
         plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, factors.gravity])
         plant.Finalize()
         self.cube_body = plant.GetBodyByName("cube", self.cube)
@@ -144,14 +164,20 @@ class CubeScene:
         torque_law = builder.AddSystem(MakeFingerTorqueLaw(gains))
         builder.Connect(plant.get_state_output_port(self.robot),
                         torque_law.GetInputPort("robot_state"))
-        builder.Connect(torque_law.GetOutputPort("torque"),
-                        plant.get_actuation_input_port(self.robot))
+        torque = torque_law.GetOutputPort("torque")
+        if self.config.hold_torque and plant.time_step() < FRAME_PERIOD * (1.0 - 1e-9):
+            hold = builder.AddSystem(TorqueHold(plant.num_actuated_dofs(self.robot), FRAME_PERIOD,
+                                                 plant.time_step()))
+            hold.set_name("torque_hold")
+            builder.Connect(torque, hold.GetInputPort("torque"))
+            torque = hold.GetOutputPort("held_torque")
+        builder.Connect(torque, plant.get_actuation_input_port(self.robot))
         builder.ExportInput(torque_law.GetInputPort("joint_targets"), "joint_targets")
         generalized_forces = self._AddForceSystems(builder)
         self._ConnectGeneralizedForces(builder, generalized_forces)
         builder.ExportOutput(plant.get_state_output_port(self.cube), "cube_state")
         builder.ExportOutput(plant.get_state_output_port(self.robot), "robot_state")
-        builder.ExportOutput(torque_law.GetOutputPort("torque"), "joint_torques")
+        builder.ExportOutput(torque, "joint_torques")
         builder.ExportOutput(plant.get_contact_results_output_port(), "contact_results")
         builder.ExportOutput(scene_graph.get_query_output_port(), "query_object")
         self.diagram = builder.Build()
@@ -221,7 +247,11 @@ class CubeScene:
         """Registers a stage-only copy of every finger collision geometry (before Finalize)."""
         inspector = self.scene_graph.model_inspector()
         copies = []
+        if self.config.finger_stage == "none":
+            return copies
         for geometry_id in self._ProximityIds(self.robot):
+            if self.config.finger_stage == "lower" and "_lower_" not in inspector.GetName(geometry_id):
+                continue
             body = self.plant.GetBodyFromFrameId(inspector.GetFrameId(geometry_id))
             copies.append(self.plant.RegisterCollisionGeometry(
                 body, inspector.GetPoseInFrame(geometry_id), inspector.GetShape(geometry_id),
@@ -229,20 +259,51 @@ class CubeScene:
                 ProximityProperties(inspector.GetProximityProperties(geometry_id))))
         return copies
 
+    def _AddCubeSpheres(self, size: float) -> list:
+        """The cube's contact with the stage as point contacts of small spheres (before
+        Finalize): one at each corner and one at each face centre, the face spheres
+        standing ``CUBE_FACE_PROUD`` out of the face, so that a cube lying flat rests on
+        its face centre alone, as Bullet's does (one contact point: lateral friction
+        gives no torsion), and a tilted one on its corners."""
+        from pydrake.geometry import Sphere
+
+        properties = ProximityProperties()
+        properties.AddProperty("material", "point_contact_stiffness", CUBE_SPHERE_STIFFNESS)
+        properties.AddProperty("material", "hunt_crossley_dissipation", CUBE_SPHERE_DISSIPATION)
+        properties.AddProperty("material", "coulomb_friction", CoulombFriction(1.0, 1.0))
+        r, half = CUBE_SPHERE_RADIUS, size / 2.0
+        centres = [np.array([x, y, z]) * (half - r)
+                   for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
+        for axis in range(3):
+            for sign in (-1.0, 1.0):
+                centre = np.zeros(3)
+                centre[axis] = sign * (half - r + CUBE_FACE_PROUD)
+                centres.append(centre)
+        return [self.plant.RegisterCollisionGeometry(
+            self.plant.GetBodyByName("cube", self.cube), RigidTransform(centre), Sphere(r),
+            f"cube_sphere_{index}", ProximityProperties(properties))
+            for index, centre in enumerate(centres)]
+
     def _AssignFriction(self, stage_copies: list) -> None:
         """Every geometry's Coulomb coefficient and the filters that make each pair exact."""
         mu = drake_coefficients(self.factors.lateral_friction)
         finger_ids = [g for g in self._ProximityIds(self.robot) if g not in set(stage_copies)]
-        cube_ids = self._ProximityIds(self.cube)
+        spheres = set(self._cube_spheres)
+        cube_spheres = [g for g in self._ProximityIds(self.cube) if g in spheres]
+        cube_ids = [g for g in self._ProximityIds(self.cube) if g not in spheres]
         stage_ids = self._ProximityIds(self.stage)
-        for ids, value in ((cube_ids, mu.cube), (stage_ids, mu.stage),
+        for ids, value in ((cube_ids + cube_spheres, mu.cube), (stage_ids, mu.stage),
                            (finger_ids, mu.finger_cube), (stage_copies, mu.finger_stage)):
             for geometry_id in ids:
                 self._SetFriction(geometry_id, value)
         filters = (CollisionFilterDeclaration()
                    .ExcludeBetween(GeometrySet(finger_ids), GeometrySet(stage_ids + stage_copies))
                    .ExcludeWithin(GeometrySet(finger_ids))
-                   .ExcludeBetween(GeometrySet(stage_copies), GeometrySet(cube_ids)))
+                   .ExcludeBetween(GeometrySet(stage_copies), GeometrySet(cube_ids + cube_spheres)))
+        if cube_spheres:
+            filters.ExcludeBetween(GeometrySet(cube_ids), GeometrySet(stage_ids))
+            filters.ExcludeBetween(GeometrySet(cube_spheres), GeometrySet(finger_ids))
+            filters.ExcludeWithin(GeometrySet(cube_ids + cube_spheres))
         self.scene_graph.collision_filter_manager().Apply(filters)
 
     def _SetFriction(self, geometry_id, mu: float) -> None:
