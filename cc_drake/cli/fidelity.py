@@ -47,6 +47,11 @@ def add_parser(subparsers) -> None:
                         "e.g. a results folder's config.yaml; default: the default scene)")
     parser.add_argument("--link-drag", choices=("exact", "joint", "none"), default=None,
                         help="Bullet's link damping model (default: the scene's)")
+    parser.add_argument("--split", action="store_true",
+                        help="require a split recording (6 low + 6 high cubes of one factor, "
+                        "e.g. mass_split_runs.npz) and report the method-level figures: the "
+                        "per-plan reward rank agreement across simulators and each one's "
+                        "split-half reliability (given for any split recording)")
     parser.set_defaults(func=run)
 
 
@@ -71,7 +76,8 @@ def run(args: argparse.Namespace) -> int:
         config.link_drag = args.link_drag
     workers = 1 if args.backend == "serial" else args.workers
     report = run_fidelity(recording=recording, out=args.out, config=config,
-                          backend=args.backend, workers=workers, plot_plans=args.plot_plans)
+                          backend=args.backend, workers=workers, plot_plans=args.plot_plans,
+                          split=args.split)
     print(format_fidelity(report.figures), end="")
     print(f"Written to {args.out}/ (fidelity.json, fidelity.md, ours.npz, plots/)")
     return 0

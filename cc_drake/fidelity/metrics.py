@@ -37,9 +37,16 @@ TARGETS = {
     "moved_fraction_gap": 0.15,
     "displacement_spearman": 0.5,
     "separation_spearman": 0.5,
+    "displacement_ratio": 1.25,
+    "yaw_ratio": 2.0,
+    "yaw_gap": 0.02,
+    "split_agreement": 0.8,
 }
-"""The fidelity benchmark's targets (issue 10): joint RMS <= 0.05 rad per joint type,
-median max joint speed within x1.25, moved fraction within +-0.15, Spearman >= 0.5."""
+"""The fidelity benchmark's targets: joint RMS <= 0.05 rad per joint type, median max
+joint speed within x1.25, moved fraction within +-0.15, Spearman >= 0.5, median max
+displacement within x1.25 of the original's, median final |yaw| within x2 of the
+original's or 0.02 rad of it; on a split recording, the per-plan reward rank agreement
+across simulators at least 0.8 x the original's own split-half reliability."""
 
 
 def joint_rms(q_ours: np.ndarray, q_original: np.ndarray) -> np.ndarray:
@@ -198,9 +205,54 @@ def _Targets(sets: list[dict], separations: dict, failed_count: int) -> dict:
         targets["separation_spearman"] = {
             "worst": rho_mass, "limit": TARGETS["separation_spearman"], "factor": "mass",
             "passed": bool(np.isfinite(rho_mass) and rho_mass >= TARGETS["separation_spearman"])}
+    ratios = [_Ratio(s["median_max_displacement"]) for s in sets]
+    targets["displacement_ratio"] = {"worst": max(ratios), "limit": TARGETS["displacement_ratio"],
+                                     "passed": max(ratios) <= TARGETS["displacement_ratio"]}
+    yaw_ok = [_Ratio(s["median_final_yaw"]) <= TARGETS["yaw_ratio"]
+              or abs(s["median_final_yaw"]["ours"] - s["median_final_yaw"]["original"])
+              <= TARGETS["yaw_gap"] for s in sets]
+    worst_yaw = max(_Ratio(s["median_final_yaw"]) for s in sets)
+    targets["yaw_ratio"] = {"worst": worst_yaw, "limit": TARGETS["yaw_ratio"],
+                            "sets_outside": int(len(sets) - sum(yaw_ok)), "passed": all(yaw_ok)}
     targets["no_failed_episodes"] = {"worst": failed_count, "limit": 0,
                                      "passed": failed_count == 0}
     return targets
+
+
+def _Ratio(pair: dict) -> float:
+    """max(ours / original, original / ours) of a ``{"ours", "original"}`` pair (inf at 0)."""
+    a, b = pair["ours"], pair["original"]
+    if a <= 0 or b <= 0:
+        return 1.0 if a == b else float("inf")
+    return max(a / b, b / a)
+
+
+SPLIT_GROUP = 6
+"""Cubes per group in a split recording (6 low + 6 high)."""
+
+
+def split_layout(factor_sets, source: str = "recording") -> tuple[str, float]:
+    """``(factor, threshold)`` of a split recording, or ValueError naming what is wrong.
+
+    A split recording holds 12 factor sets that differ in one factor alone: 6 cubes
+    below a threshold then 6 above it (``mass_split_runs.npz``'s layout); the threshold
+    is the midpoint between the two groups.
+    """
+    if len(factor_sets) != 2 * SPLIT_GROUP:
+        raise ValueError(f"{source}: a split recording holds {2 * SPLIT_GROUP} factor sets "
+                         f"({SPLIT_GROUP} low + {SPLIT_GROUP} high), this one {len(factor_sets)}")
+    values = np.array([[f.as_dict()[name] for name in FACTOR_NAMES] for f in factor_sets])
+    varying = [name for column, name in enumerate(FACTOR_NAMES) if np.ptp(values[:, column]) > 0]
+    if len(varying) != 1:
+        raise ValueError(f"{source}: the factor sets of a split recording differ in one factor "
+                         f"alone; these differ in {varying or 'none'}")
+    (factor,) = varying
+    column = values[:, FACTOR_NAMES.index(factor)]
+    low, high = column[:SPLIT_GROUP], column[SPLIT_GROUP:]
+    if not np.max(low) < np.min(high):
+        raise ValueError(f"{source}: a split recording's first {SPLIT_GROUP} cubes must all "
+                         f"have a lower {factor} than its last {SPLIT_GROUP}")
+    return factor, float((np.max(low) + np.min(high)) / 2.0)
 
 
 def split_rewards(recording, *, factor: str, threshold: float, scorer) -> np.ndarray:
@@ -227,13 +279,19 @@ def split_agreement(ours, original, *, factor: str, threshold: float, scorer) ->
     beside the original's agreement with itself (fit and evaluation halves swapped)."""
     r_ours = split_rewards(ours, factor=factor, threshold=threshold, scorer=scorer)
     r_original = split_rewards(original, factor=factor, threshold=threshold, scorer=scorer)
-    swapped = original.select(sets=np.r_[np.arange(1, original.num_sets, 2),
-                                         np.arange(0, original.num_sets, 2)].reshape(2, -1)
-                              .T.ravel())
+    order = np.r_[np.arange(1, original.num_sets, 2),
+                  np.arange(0, original.num_sets, 2)].reshape(2, -1).T.ravel()
+    swapped = original.select(sets=order)
     r_swapped = split_rewards(swapped, factor=factor, threshold=threshold, scorer=scorer)
+    r_ours_swapped = split_rewards(ours.select(sets=order), factor=factor,
+                                   threshold=threshold, scorer=scorer)
+    agreement = spearman(r_ours, r_original)
+    reliability = spearman(r_swapped, r_original)
     return {"factor": factor, "threshold": threshold,
-            "spearman": spearman(r_ours, r_original),
-            "original_self_spearman": spearman(r_swapped, r_original),
+            "spearman": agreement,
+            "original_self_spearman": reliability,
+            "ours_self_spearman": spearman(r_ours_swapped, r_ours),
+            "ratio_to_original_self": agreement / reliability if reliability > 0 else float("nan"),
             "median_reward": {"ours": float(np.median(r_ours)),
                               "original": float(np.median(r_original))},
             "rewards": {"ours": r_ours.tolist(), "original": r_original.tolist()}}

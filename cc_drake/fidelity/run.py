@@ -17,7 +17,13 @@ from pathlib import Path
 import numpy as np
 
 from cc_drake.episode import CUBE_POSITION, CUBE_QUATERNION
-from cc_drake.fidelity.metrics import JOINT_TYPES, fidelity_figures
+from cc_drake.fidelity.metrics import (
+    JOINT_TYPES,
+    TARGETS,
+    fidelity_figures,
+    split_agreement,
+    split_layout,
+)
 from cc_drake.fidelity.recording import Recording, load_recording
 
 
@@ -58,7 +64,8 @@ def replay_recording(recording: Recording, *, config=None, backend: str = "seria
 
 def run_fidelity(*, recording: str | Path | Recording | None = None, out: str | Path | None = None,
                  config=None, sets=None, plans=None, backend: str = "serial",
-                 workers: int | None = None, plot_plans: int = 3) -> FidelityReport:
+                 workers: int | None = None, plot_plans: int = 3,
+                 split: bool = False) -> FidelityReport:
     """Runs the fidelity benchmark and (with ``out``) writes its folder.
 
     Args:
@@ -68,11 +75,17 @@ def run_fidelity(*, recording: str | Path | Recording | None = None, out: str | 
         sets, plans: indices of the factor sets and plans to run (``None``: all).
         backend, workers: as for :class:`cc_drake.rollout.RolloutEngine`.
         plot_plans: how many plans get joint-trace and path plots per factor set.
+        split: require a split recording (6 low + 6 high cubes of one factor; ValueError
+            otherwise, before any simulation). A split recording gets the method-level
+            figures either way: each plan's reward by our scorer (fit on the even cubes,
+            evaluated on the odd ones) on both simulators' trajectories, their rank
+            agreement, and each simulator's own split-half reliability (halves swapped).
     """
     if not isinstance(recording, Recording):
         recording = load_recording(recording)
     if sets is not None or plans is not None:
         recording = recording.select(sets=sets, plans=plans)
+    _SplitLayout(recording, required=split)
     out = None if out is None else Path(out)
     if out is not None:
         out.mkdir(parents=True, exist_ok=True)
@@ -80,6 +93,15 @@ def run_fidelity(*, recording: str | Path | Recording | None = None, out: str | 
     ours, failed = replay_recording(recording, config=config, backend=backend, workers=workers)
     seconds = time.perf_counter() - start
     figures = fidelity_figures(ours, recording, failed=failed)
+    layout = _SplitLayout(recording, required=split)
+    if layout is not None:
+        from cc_drake.scoring import Scorer
+
+        factor, threshold = layout
+        figures["split"] = split_agreement(ours, recording, factor=factor, threshold=threshold,
+                                           scorer=Scorer())
+        figures["targets"]["split_agreement"] = _SplitTarget(figures["split"])
+        figures["passed"] = all(target["passed"] for target in figures["targets"].values())
     figures["recording"] = recording.source
     figures["episodes"] = int(failed.size)
     figures["seconds"] = seconds
@@ -95,6 +117,24 @@ def run_fidelity(*, recording: str | Path | Recording | None = None, out: str | 
         ours.save(out / "ours.npz")
         write_fidelity_plots(ours, recording, out / "plots", plans_per_set=plot_plans)
     return FidelityReport(ours=ours, figures=figures, out=out)
+
+
+def _SplitLayout(recording: Recording, *, required: bool):
+    """The recording's ``(factor, threshold)`` if it is a split recording (6 low + 6 high
+    cubes of one factor); ``None`` if not, or ValueError when ``required``."""
+    try:
+        return split_layout(recording.factor_sets, recording.source)
+    except ValueError:
+        if required:
+            raise
+        return None
+
+
+def _SplitTarget(split: dict) -> dict:
+    limit = TARGETS["split_agreement"]
+    worst = split["ratio_to_original_self"]
+    return {"worst": worst, "limit": limit, "factor": split["factor"],
+            "passed": bool(np.isfinite(worst) and worst >= limit)}
 
 
 def _SetName(factors: dict) -> str:
@@ -128,6 +168,14 @@ def format_fidelity(figures: dict) -> str:
             lines.append(f"| {name} {sep['values'][0]:g} vs {sep['values'][1]:g} | "
                          f"{sep['sets'][0]}, {sep['sets'][1]} | {1e3 * sep['median_ours']:.1f} / "
                          f"{1e3 * sep['median_original']:.1f} | {sep['spearman']:.2f} |")
+    if "split" in figures:
+        split = figures["split"]
+        lines += ["", f"Method level ({split['factor']} split at {split['threshold']:g}, our "
+                  "scorer, fit on the even cubes, evaluated on the odd ones): per-plan reward "
+                  f"rank agreement across simulators {split['spearman']:.2f}; split-half "
+                  f"reliability, original {split['original_self_spearman']:.2f}, ours "
+                  f"{split['ours_self_spearman']:.2f}; agreement / original reliability "
+                  f"{split['ratio_to_original_self']:.2f}."]
     lines += ["", "| target | worst | limit | met |", "|---|---|---|---|"]
     for name, target in figures["targets"].items():
         lines.append(f"| {name} | {target['worst']:.3g} | {target['limit']} | "

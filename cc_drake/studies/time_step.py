@@ -38,17 +38,17 @@ def _mass_split(rng, per_group: int) -> tuple[list[Factors], np.ndarray]:
     return factors, np.array(labels)
 
 
-def _config(step: float, contact_model: str):
-    from pydrake.multibody.plant import MultibodyPlantConfig
+def _config(step: float, contact_model: str, scene=None):
+    """``scene`` (default: the default scene) at another step and contact model."""
+    import copy
 
-    from cc_drake.scene import SceneConfig, default_plant_config
+    from cc_drake.scene import SceneConfig
 
-    default = default_plant_config()
-    return SceneConfig(plant=MultibodyPlantConfig(
-        time_step=step,
-        contact_model=contact_model,
-        discrete_contact_approximation=default.discrete_contact_approximation,
-    ))
+    config = copy.deepcopy(scene) if scene is not None else SceneConfig()
+    config.plant.time_step = step
+    config.plant.contact_model = contact_model
+    config.validate()
+    return config
 
 
 def _simulate(factor_sets, plans, config, workers: int):
@@ -71,8 +71,12 @@ def _simulate(factor_sets, plans, config, workers: int):
 
 def run_time_step_study(*, steps=(0.004, 0.002, 0.001), reference: float = 0.0005,
                         num_plans: int = 10, per_group: int = 5, seed: int = 0,
-                        workers: int = 2) -> dict:
-    """Runs the study; returns its figures (see :func:`format_time_step_study`)."""
+                        workers: int = 2, scene=None, point_row: bool = True) -> dict:
+    """Runs the study; returns its figures (see :func:`format_time_step_study`).
+
+    ``scene``: the :class:`~cc_drake.scene.SceneConfig` studied (default: the default
+    scene), run at each step and at the reference with its own contact model;
+    ``point_row`` adds Drake's point contact at the first step."""
     from cc_drake.scoring import Scorer
 
     rng = np.random.default_rng(seed)
@@ -82,15 +86,20 @@ def run_time_step_study(*, steps=(0.004, 0.002, 0.001), reference: float = 0.000
     factor_sets = _extremes() + fit + evaluation
     n_extremes, n_fit = len(_extremes()), len(fit)
     scorer = Scorer()
-    candidates = [(step, "hydroelastic_with_fallback") for step in steps]
-    candidates += [(steps[0], "point"), (reference, "hydroelastic_with_fallback")]
+    from cc_drake.scene import default_plant_config
+
+    own = (scene.plant if scene is not None else default_plant_config()).contact_model
+    candidates = [(step, own) for step in steps]
+    candidates += [(steps[0], "point")] if point_row else []
+    candidates += [(reference, own)]
     runs = {}
     for step, model in candidates:
-        trajectories, failed, seconds = _simulate(factor_sets, plans, _config(step, model), workers)
+        trajectories, failed, seconds = _simulate(factor_sets, plans,
+                                                  _config(step, model, scene), workers)
         scores = [scorer.score(t[n_extremes:n_extremes + n_fit], fit_labels,
                                t[n_extremes + n_fit:], eval_labels) for t in trajectories]
         runs[(step, model)] = (trajectories, failed, seconds, scores)
-    reference_run = runs[(reference, "hydroelastic_with_fallback")]
+    reference_run = runs[(reference, own)]
     rows = [_compare(step, model, runs[(step, model)], reference_run, n_extremes)
             for step, model in candidates]
     return {"reference_ms": reference * 1e3, "num_plans": num_plans,

@@ -99,3 +99,71 @@ def test_bad_indices_are_clear_errors(capsys):
     assert "--sets '0,x'" in capsys.readouterr().err
     assert main(["fidelity", "--plans", "99"]) == 2
     assert "plans [99] not in 0..47" in capsys.readouterr().err
+
+
+MASS_SPLIT = DEFAULT_RECORDING.parent / "mass_split_runs.npz"
+
+
+def test_a_split_recording_is_recognised_and_compared_with_itself():
+    from cc_drake.fidelity.metrics import split_agreement, split_layout
+    from cc_drake.scoring import Scorer
+
+    recording = load_recording(MASS_SPLIT).select(plans=range(8))
+    factor, threshold = split_layout(recording.factor_sets)
+    assert factor == "mass" and 0.16 < threshold < 0.35
+    split = split_agreement(recording, recording, factor=factor, threshold=threshold,
+                            scorer=Scorer())
+    assert split["spearman"] == pytest.approx(1.0)
+    assert split["ours_self_spearman"] == pytest.approx(split["original_self_spearman"])
+    assert split["ratio_to_original_self"] == pytest.approx(1.0 / split["original_self_spearman"])
+
+
+@pytest.mark.parametrize("sets, message", [
+    (list(range(10)), "holds 12 factor sets"),
+    (list(range(6, 12)) + list(range(6)), "must all have a lower mass"),
+])
+def test_bad_split_recordings_are_refused_before_any_simulation(tmp_path, capsys, sets, message):
+    bad = load_recording(MASS_SPLIT).select(sets=sets, plans=range(2)).save(tmp_path / "bad.npz")
+    assert main(["fidelity", "--recording", str(bad), "--split", "--out", str(tmp_path / "o")]) == 2
+    assert message in capsys.readouterr().err
+    assert not (tmp_path / "o" / "fidelity.json").exists()
+
+
+def test_a_recording_of_two_varying_factors_is_no_split(shared):
+    from cc_drake.fidelity.metrics import split_layout
+
+    recording = load_recording().select(sets=[0, 1, 2, 3, 4, 5, 6, 7, 0, 1, 2, 3])
+    with pytest.raises(ValueError, match="differ in one factor alone"):
+        split_layout(recording.factor_sets)
+
+
+@pytest.mark.slow
+def test_the_split_agreement_through_the_cli_on_a_small_slice(tmp_path, capsys):
+    """Four plans of the mass split on both simulators: the method-level figures land in
+    fidelity.json and fidelity.md, and the target is judged."""
+    out = tmp_path / "split"
+    code = main(["fidelity", "--recording", str(MASS_SPLIT), "--plans", "0,1,2,3", "--split",
+                 "--out", str(out), "--backend", "threads", "--plot-plans", "0"])
+    assert code == 0
+    figures = json.loads((out / "fidelity.json").read_text())
+    split = figures["split"]
+    assert split["factor"] == "mass" and len(split["rewards"]["ours"]) == 4
+    assert -1.0 <= split["spearman"] <= 1.0
+    assert figures["targets"]["split_agreement"]["limit"] == 0.8
+    assert "split-half reliability" in (out / "fidelity.md").read_text()
+
+
+def test_displacement_and_yaw_targets_judge_the_medians():
+    from cc_drake.fidelity.metrics import _Targets
+
+    def one(d_ours, d_orig, y_ours, y_orig):
+        return {"joint_rms": {"upper": 0.0}, "moved_fraction": {"ours": 0.5, "original": 0.5},
+                "displacement_spearman": 1.0,
+                "median_max_displacement": {"ours": d_ours, "original": d_orig},
+                "median_final_yaw": {"ours": y_ours, "original": y_orig}}
+
+    ok = _Targets([one(0.05, 0.06, 0.01, 0.025)], {}, 0)  # x1.2; yaw within 0.02 rad
+    assert ok["displacement_ratio"]["passed"] and ok["yaw_ratio"]["passed"]
+    bad = _Targets([one(0.03, 0.06, 0.15, 0.008)], {}, 0)  # x2; yaw x18 and 0.14 rad off
+    assert not bad["displacement_ratio"]["passed"] and bad["displacement_ratio"]["worst"] == 2.0
+    assert not bad["yaw_ratio"]["passed"] and bad["yaw_ratio"]["sets_outside"] == 1
