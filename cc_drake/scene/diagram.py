@@ -46,7 +46,6 @@ from __future__ import annotations
 import re
 
 import numpy as np
-
 from pydrake.geometry import (
     CollisionFilterDeclaration,
     GeometrySet,
