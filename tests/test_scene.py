@@ -150,7 +150,7 @@ def test_scene_config_rejects_unknown_models():
 
 
 def test_the_default_step_is_the_time_step_studys_choice():
-    assert SceneConfig().plant.time_step == pytest.approx(0.002)  # docs/time_step_study.md
+    assert SceneConfig().plant.time_step == pytest.approx(0.004)  # docs/time_step_study.md
 
 
 def test_scene_config_pickles_for_process_and_ray_workers():

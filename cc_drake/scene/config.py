@@ -21,7 +21,7 @@ FINGER_STAGE_MODELS = ("hulls", "lower", "none")
 def default_plant_config() -> MultibodyPlantConfig:
     """The plant settings chosen by the time-step study (docs/time_step_study.md)."""
     return MultibodyPlantConfig(
-        time_step=FRAME_PERIOD / 2,
+        time_step=FRAME_PERIOD,
         contact_model="hydroelastic_with_fallback",
         discrete_contact_approximation="lagged",
     )
@@ -49,6 +49,9 @@ class SceneConfig:
             point contact of the box) or ``"spheres"`` (point contacts of small spheres
             at the corners and face centres: a cube lying flat rests on its face centre
             alone, as Bullet's does). The fingers touch the box by point contact in all.
+        cube_stiffness: the point-contact stiffness (N/m) of the cube's ``"spheres"`` on
+            the stage: soft, as Bullet's contact of the original is (the original's cube
+            sinks ~3.5 mm into the table under a pushing finger; docs/fidelity.md).
         hold_torque: hold the torque law's output for the original's 4 ms control step
             when the plant step is finer (:mod:`cc_drake.systems.torque_hold`); off, the
             law is evaluated at every plant step. At a 4 ms step both are the same.
@@ -61,7 +64,8 @@ class SceneConfig:
     spinning_friction: bool = True
     spinning_model: str = "table"
     link_drag: str = "joint"
-    cube_contact: str = "hydroelastic"
+    cube_contact: str = "spheres"
+    cube_stiffness: float = 1500.0
     hold_torque: bool = True
     finger_stage: str = "hulls"
 
@@ -90,6 +94,9 @@ class SceneConfig:
         if self.finger_stage not in FINGER_STAGE_MODELS:
             raise ValueError(f"SceneConfig: finger_stage = {self.finger_stage!r} is unknown; "
                              f"choose one of {list(FINGER_STAGE_MODELS)}")
+        if not (self.cube_stiffness > 0 and np.isfinite(self.cube_stiffness)):
+            raise ValueError(f"SceneConfig: cube_stiffness = {self.cube_stiffness!r} must be "
+                             "a finite number > 0 (N/m)")
         step = self.plant.time_step
         if not (step > 0 and np.isfinite(step)):
             raise ValueError(f"SceneConfig: plant.time_step = {step!r} must be > 0")

@@ -80,8 +80,6 @@ CUBE_SPHERE_RADIUS = 0.001
 """Radius (m) of the contact spheres of ``SceneConfig(cube_contact="spheres")``."""
 CUBE_FACE_PROUD = 0.0002
 """How far (m) a face-centre sphere stands out of the face."""
-CUBE_SPHERE_STIFFNESS = 1e5
-"""Point-contact stiffness (N/m) of the cube's spheres."""
 CUBE_SPHERE_DISSIPATION = 10.0
 """Hunt–Crossley dissipation (s/m) of the cube's spheres (the box's)."""
 
@@ -267,7 +265,8 @@ class CubeScene:
         from pydrake.geometry import Sphere
 
         properties = ProximityProperties()
-        properties.AddProperty("material", "point_contact_stiffness", CUBE_SPHERE_STIFFNESS)
+        properties.AddProperty("material", "point_contact_stiffness",
+                              float(self.config.cube_stiffness))
         properties.AddProperty("material", "hunt_crossley_dissipation", CUBE_SPHERE_DISSIPATION)
         properties.AddProperty("material", "coulomb_friction", CoulombFriction(1.0, 1.0))
         r, half = CUBE_SPHERE_RADIUS, size / 2.0
