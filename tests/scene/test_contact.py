@@ -8,7 +8,10 @@ from cc_drake.scene import SceneConfig, Variation
 from cc_drake.scene.diagram import CUBE_FACE_PROUD
 
 
-def _resting_contacts(config: SceneConfig, factors=Factors(mass=0.1, size=0.065)):
+RESTING = Factors(mass=0.1, size=0.065)
+
+
+def _resting_contacts(config: SceneConfig, factors=RESTING):
     """The cube after 0.3 s on the table with the fingers away: (z, contact results)."""
     from cc_drake.systems.plan_source import JOINT_HIGH, JOINT_LOW, START_POSITIONS
 
