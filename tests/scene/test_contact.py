@@ -7,7 +7,6 @@ from cc_drake.factors import Factors
 from cc_drake.scene import SceneConfig, Variation
 from cc_drake.scene.diagram import CUBE_FACE_PROUD
 
-
 RESTING = Factors(mass=0.1, size=0.065)
 
 
