@@ -13,7 +13,10 @@ objects with the same plans and factor sets, and no Drake. Per factor set, over 
   displacement, m, for both;
 - ``displacement_spearman``: the rank correlation of per-plan largest displacement;
 - ``median_final_yaw``: the median over plans of the cube's |yaw| at the end, rad,
-  for both (how much the cube turned: what spinning friction acts on).
+  for both (how much the cube turned: what spinning friction acts on);
+- ``median_max_sink``: the median over plans of how far, at most, the cube's centre
+  goes below half its edge from 200 ms on (after a small cube's drop), m, for both: how
+  far a finger presses the cube into the table (the original's contact is soft).
 
 Across factor sets, per factor that two sets differ in alone (e.g. light versus
 heavy): the per-plan *separation* (the RMS distance between the two sets' cube paths)
@@ -79,6 +82,15 @@ def final_yaw(quaternion_xyzw: np.ndarray) -> np.ndarray:
     return np.abs(np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z)))
 
 
+SINK_FROM_FRAME = 50
+"""Frames before the sink is measured (200 ms: a 0.05 m cube has dropped and settled)."""
+
+
+def max_sink(cube_position: np.ndarray, size: float) -> np.ndarray:
+    """(P,) the largest depth (m) of the cube's centre below ``size / 2``, from frame 50 on."""
+    return np.maximum(size / 2.0 - cube_position[..., SINK_FROM_FRAME:, 2], 0.0).max(axis=-1)
+
+
 def spearman(a: np.ndarray, b: np.ndarray) -> float:
     """Spearman's rank correlation, NaN when either side is constant."""
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
@@ -112,6 +124,10 @@ def factor_set_figures(ours, original, index: int) -> dict:
     figures["median_max_displacement"] = {"ours": float(np.median(d_ours)),
                                           "original": float(np.median(d_original))}
     figures["displacement_spearman"] = spearman(d_ours, d_original)
+    size = original.factor_sets[index].size
+    figures["median_max_sink"] = {
+        "ours": float(np.median(max_sink(ours.cube_position[index], size))),
+        "original": float(np.median(max_sink(original.cube_position[index], size)))}
     figures["median_final_yaw"] = {
         "ours": float(np.median(final_yaw(ours.cube_quaternion_xyzw[index]))),
         "original": float(np.median(final_yaw(original.cube_quaternion_xyzw[index])))}

@@ -149,8 +149,8 @@ def format_fidelity(figures: dict) -> str:
     lines = [f"# Fidelity against `{figures.get('recording', '?')}`", "",
              "| factor set | joint RMS up/mid/low (rad) | speed ratio up/mid/low | "
              "moved > 1 cm ours / orig | median max disp. ours / orig (mm) | Spearman disp. | "
-             "median final yaw ours / orig (rad) |",
-             "|---|---|---|---|---|---|---|"]
+             "median final yaw ours / orig (rad) | median max sink ours / orig (mm) |",
+             "|---|---|---|---|---|---|---|---|"]
     for s in figures["sets"]:
         rms = "/".join(f"{s['joint_rms'][t]:.3f}" for t in JOINT_TYPES)
         ratio = ("/".join(f"{s['max_joint_speed']['ratio'][t]:.2f}" for t in JOINT_TYPES)
@@ -160,7 +160,8 @@ def format_fidelity(figures: dict) -> str:
             f"| {_SetName(s['factors'])} | {rms} | {ratio} | {moved['ours']:.2f} / "
             f"{moved['original']:.2f} | {1e3 * disp['ours']:.1f} / {1e3 * disp['original']:.1f} "
             f"| {s['displacement_spearman']:.2f} | {s['median_final_yaw']['ours']:.3f} / "
-            f"{s['median_final_yaw']['original']:.3f} |")
+            f"{s['median_final_yaw']['original']:.3f} | {1e3 * s['median_max_sink']['ours']:.2f} / "
+            f"{1e3 * s['median_max_sink']['original']:.2f} |")
     if figures["separations"]:
         lines += ["", "| separation by | sets | median ours / orig (mm) | Spearman |",
                   "|---|---|---|---|"]

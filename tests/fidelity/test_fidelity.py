@@ -167,3 +167,13 @@ def test_displacement_and_yaw_targets_judge_the_medians():
     bad = _Targets([one(0.03, 0.06, 0.15, 0.008)], {}, 0)  # x2; yaw x18 and 0.14 rad off
     assert not bad["displacement_ratio"]["passed"] and bad["displacement_ratio"]["worst"] == 2.0
     assert not bad["yaw_ratio"]["passed"] and bad["yaw_ratio"]["sets_outside"] == 1
+
+
+def test_the_sink_is_measured_below_half_the_edge_after_the_drop():
+    from cc_drake.fidelity.metrics import max_sink
+
+    z = np.full((2, 198), 0.0325)
+    z[0, 10] = 0.020  # a drop before frame 50 does not count
+    z[1, 120] = 0.0305  # pressed 2 mm into the table
+    position = np.stack([np.zeros_like(z), np.zeros_like(z), z], axis=-1)
+    assert max_sink(position, 0.065) == pytest.approx([0.0, 0.002])
