@@ -82,7 +82,7 @@ def test_the_scene_gives_each_pair_its_bullet_value():
 
     cube = variation.scene._ProximityIds(variation.cube)
     fingers = variation.scene._ProximityIds(variation.robot)
-    assert [mu(g) for g in cube] == [pytest.approx(expected.cube)]
+    assert [mu(g) for g in cube] == [pytest.approx(expected.cube)] * 15  # box + 14 spheres
     stage_copies = [g for g in fingers if inspector.GetName(g).endswith("::stage")]
     cube_copies = [g for g in fingers if g not in stage_copies]
     assert len(stage_copies) == len(cube_copies) == 9  # upper, middle, lower x 3 fingers

@@ -87,6 +87,20 @@ STAGE_COPY_SUFFIX = "::stage"
 """Name suffix of the finger collision geometries that touch only the stage."""
 
 
+def resting_sink(weight: float, stiffness: float) -> float:
+    """How far (m) the cube's spheres sink into the table at rest under ``weight`` (N):
+    the face-centre sphere alone while that is within ``CUBE_FACE_PROUD``, else with the
+    four bottom corners (five equal point-contact springs of ``stiffness``, N/m).
+
+    >>> round(resting_sink(0.2, 1000.0), 6), round(resting_sink(2.0, 1000.0), 6)
+    (0.0002, 0.00056)
+    """
+    alone = weight / stiffness
+    if alone <= CUBE_FACE_PROUD:
+        return alone
+    return (weight + 4.0 * stiffness * CUBE_FACE_PROUD) / (5.0 * stiffness)
+
+
 def start_height(size: float) -> float:
     """The cube centre's start height (m): the original's 0.0325 m, or ``size / 2``.
 
@@ -149,7 +163,7 @@ class CubeScene:
             size=factors.size, contact=self.config.cube_contact), "sdf")
         self.plant, self.scene_graph = plant, scene_graph
         stage_copies = self._CopyFingerGeometries()
-        self._cube_spheres = (self._AddCubeSpheres(factors.size)
+        self._cube_spheres = (self._AddCubeSpheres(factors)
                               if self.config.cube_contact == "spheres" else [])
         plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, factors.gravity])
         plant.Finalize()
@@ -256,13 +270,20 @@ class CubeScene:
                 ProximityProperties(inspector.GetProximityProperties(geometry_id))))
         return copies
 
-    def _AddCubeSpheres(self, size: float) -> list:
+    def _AddCubeSpheres(self, factors: Factors) -> list:
         """The cube's contact with the stage as point contacts of small spheres (before
         Finalize): one at each corner and one at each face centre, the face spheres
-        standing ``CUBE_FACE_PROUD`` out of the face, so that a cube lying flat rests on
-        its face centre alone, as Bullet's does (one contact point: lateral friction
-        gives no torsion), and a tilted one on its corners."""
+        standing ``CUBE_FACE_PROUD`` out of the face (a cube lying flat rests on its face
+        centre first, as Bullet's rests on one central point, then on its corners too).
+        Every sphere stands a further :func:`resting_sink` out, so that the cube at rest
+        sits at the same height whatever its weight, as the original's does (Bullet's
+        resting depth is 10.9 um for every mass and gravity of the shared recording): a
+        soft contact must not tell a resting light cube from a heavy one."""
         from pydrake.geometry import Sphere
+
+        size = factors.size
+        sink = resting_sink(max(-factors.mass * factors.gravity, 0.0),
+                            float(self.config.cube_stiffness))
 
         properties = ProximityProperties()
         properties.AddProperty("material", "point_contact_stiffness",
@@ -270,12 +291,12 @@ class CubeScene:
         properties.AddProperty("material", "hunt_crossley_dissipation", CUBE_SPHERE_DISSIPATION)
         properties.AddProperty("material", "coulomb_friction", CoulombFriction(1.0, 1.0))
         r, half = CUBE_SPHERE_RADIUS, size / 2.0
-        centres = [np.array([x, y, z]) * (half - r)
+        centres = [np.array([x, y, z]) * (half - r + sink)
                    for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
         for axis in range(3):
             for sign in (-1.0, 1.0):
                 centre = np.zeros(3)
-                centre[axis] = sign * (half - r + CUBE_FACE_PROUD)
+                centre[axis] = sign * (half - r + CUBE_FACE_PROUD + sink)
                 centres.append(centre)
         return [self.plant.RegisterCollisionGeometry(
             self.plant.GetBodyByName("cube", self.cube), RigidTransform(centre), Sphere(r),
@@ -333,7 +354,13 @@ class CubeScene:
                 inertia=f.mass * f.size**2 / 6.0)
         self.plant.SetPositions(plant_context, self.robot, START_POSITIONS)
         self.plant.SetFreeBodyPose(
-            plant_context, self.cube_body, RigidTransform([0.0, 0.0, start_height(f.size)]))
+            plant_context, self.cube_body, RigidTransform([0.0, 0.0, self.StartHeight()]))
+
+    def StartHeight(self) -> float:
+        """The cube centre's start height (m): :func:`start_height`, raised by the face
+        spheres' ``CUBE_FACE_PROUD`` when the cube rests on them (its resting height)."""
+        proud = CUBE_FACE_PROUD if self.config.cube_contact == "spheres" else 0.0
+        return start_height(self.factors.size) + proud
 
 
 def add_cube_scene(builder, factors: Factors, config: SceneConfig | None = None, *,

@@ -41,14 +41,17 @@ def test_the_default_cube_rests_on_its_spheres_by_point_contact():
     assert spheres and not any(name.endswith("cube_collision") for name in names)
     # Bottom face centre (index 12: -z) carries the cube, with the bottom corners.
     assert any(name.endswith("cube_sphere_12") for name in spheres)
-    sink = 0.0325 + CUBE_FACE_PROUD - z  # soft: ~0.1 kg * 9.81 / (5 * 1500 N/m)
-    assert 0.0 < sink < 0.001
+    assert z == pytest.approx(0.0325 + CUBE_FACE_PROUD, abs=5e-6)
 
 
-def test_a_softer_cube_sinks_deeper():
-    _, z_soft, _ = _resting_contacts(SceneConfig(cube_stiffness=750.0))
-    _, z_default, _ = _resting_contacts(SceneConfig())
-    assert z_soft < z_default
+@pytest.mark.parametrize("factors", [Factors(mass=0.01), Factors(mass=0.5, gravity=-11.5),
+                                     Factors(mass=0.1, gravity=-1.0), Factors(size=0.1)])
+@pytest.mark.parametrize("stiffness", [1500.0, 500.0])
+def test_a_resting_cube_sits_at_one_height_whatever_its_weight(factors, stiffness):
+    """The soft spheres stand out by the cube's own resting sink: no weight (mass x
+    gravity) shows in the height of a cube that nothing touches, as in the original."""
+    _, z, _ = _resting_contacts(SceneConfig(cube_stiffness=stiffness), factors)
+    assert z - factors.size / 2 == pytest.approx(CUBE_FACE_PROUD, abs=5e-6)
 
 
 def test_the_hydroelastic_cube_rests_on_a_pressure_patch():
