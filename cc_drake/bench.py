@@ -183,7 +183,7 @@ def format_rollout_bench(result: dict) -> str:
     return "\n".join(lines)
 
 
-def _time_ours(config, episodes: int, seed: int) -> list[float]:
+def time_episodes_ms(config, episodes: int, seed: int) -> list[float]:
     """Milliseconds per episode of ``episodes`` random plans on one core (a warm-up left out)."""
     from cc_drake.scene import Variation
 
@@ -233,7 +233,7 @@ def run_original_comparison(*, original_python: str, original_tools, rounds: int
     ours, original = [], []
     for round_index in range(rounds):
         original += _time_original(original_python, original_tools, episodes, seed + round_index)
-        ours += _time_ours(config, episodes, seed + round_index)
+        ours += time_episodes_ms(config, episodes, seed + round_index)
     from pydrake.common.yaml import yaml_dump_typed
 
     from cc_drake.scene import SceneConfig
