@@ -170,7 +170,7 @@ def test_a_variation_is_freed_when_dropped():
     drag, are still not freed: docs/rollout.md.)"""
     variation = Variation(Factors())
     variation.run(np.zeros((6, 9)))
-    alive = [weakref.ref(x) for x in (variation.diagram, variation.scene.diagram,
+    alive = [weakref.ref(x) for x in (variation.diagram, variation.scene.torque_law,
                                       variation.plant, variation.scene)]
     del variation
     gc.collect()

@@ -22,8 +22,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
         help="draw one variation's Drake diagram (.dot; .svg/.png/.pdf with Graphviz)",
         description=(
             "Build the Drake diagram of one variation of the scene (plan source, plant, "
-            "scene graph, spinning friction, loggers) and write Drake's Graphviz picture of "
-            "it, captioned with the factors. The .dot source is always written; .svg, .png "
+            "scene graph, torque law, spinning friction, loggers) and write Drake's Graphviz "
+            "picture of it, captioned with the factors. The .dot source is always written; .svg, .png "
             "or .pdf are rendered when Graphviz's 'dot' is installed."
         ),
     )
@@ -47,7 +47,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
         help="output file: .dot, .svg, .png or .pdf (default: diagram.dot)",
     )
     parser.add_argument(
-        "--max-depth", type=int, default=1, help="depth of nested diagrams drawn (default: 1)"
+        "--max-depth", type=int, default=1,
+        help="depth of nested diagrams drawn (default: 1, the variation's systems; 2 also "
+        "draws the gains inside the torque law and the spinning friction)"
     )
     parser.add_argument(
         "--split-plant",

@@ -8,7 +8,11 @@ typed YAML (``yaml_load_typed``) reads :class:`SceneConfig`'s field types from t
 import dataclasses
 
 import numpy as np
-from pydrake.multibody.plant import MultibodyPlantConfig
+from pydrake.multibody.plant import (
+    ApplyMultibodyPlantConfig,
+    MultibodyPlant,
+    MultibodyPlantConfig,
+)
 
 from cc_drake.episode import FRAME_PERIOD
 
@@ -53,6 +57,15 @@ class SceneConfig:
     def __post_init__(self) -> None:
         self.validate()
 
+    def __setattr__(self, name: str, value) -> None:
+        # Every field is checked as it is set: by the constructor, by a caller and by
+        # Drake's typed YAML, which builds the default and then sets the loaded fields
+        # (a nested ``plant`` is merged into a copy, then set as a whole).
+        check = _CHECKS.get(name)
+        if check is not None:
+            check(value)
+        super().__setattr__(name, value)
+
     def __reduce__(self):
         # Drake's MultibodyPlantConfig does not pickle; its typed YAML does (process
         # workers and Ray tasks receive the config this way).
@@ -61,29 +74,59 @@ class SceneConfig:
         return (_scene_config_from_yaml, (yaml_dump_typed(self),))
 
     def validate(self) -> None:
-        """ValueError naming the first invalid setting (run again after a typed-YAML
-        load, which sets the fields after construction)."""
-        if self.spinning_model not in SPINNING_MODELS:
-            raise ValueError(f"SceneConfig: spinning_model = {self.spinning_model!r} is unknown; "
-                             f"choose one of {list(SPINNING_MODELS)}")
-        if self.link_drag not in LINK_DRAG_MODELS:
-            raise ValueError(f"SceneConfig: link_drag = {self.link_drag!r} is unknown; "
-                             f"choose one of {list(LINK_DRAG_MODELS)}")
-        step = self.plant.time_step
-        if not (step > 0 and np.isfinite(step)):
-            raise ValueError(f"SceneConfig: plant.time_step = {step!r} must be > 0")
-        ratio = FRAME_PERIOD / step
-        if abs(ratio - round(ratio)) > 1e-9:
-            raise ValueError(
-                f"SceneConfig: plant.time_step = {step!r} must divide the "
-                f"{FRAME_PERIOD * 1e3:g} ms frame (e.g. 0.004, 0.002, 0.001)"
-            )
+        """ValueError naming the first invalid setting. Fields are checked as they are
+        set; run this again after changing ``plant``'s own fields in place
+        (``config.plant.time_step = ...``): the scene runs it before building."""
+        for name, check in _CHECKS.items():
+            check(getattr(self, name))
+
+
+def _CheckPlant(plant) -> None:
+    if not isinstance(plant, MultibodyPlantConfig):
+        raise ValueError(f"SceneConfig: plant must be a MultibodyPlantConfig, "
+                         f"not {type(plant).__name__}")
+    step = plant.time_step
+    if not (isinstance(step, int | float) and step > 0 and np.isfinite(step)):
+        raise ValueError(f"SceneConfig: plant.time_step = {step!r} must be > 0")
+    ratio = FRAME_PERIOD / step
+    if abs(ratio - round(ratio)) > 1e-9:
+        raise ValueError(
+            f"SceneConfig: plant.time_step = {step!r} must divide the "
+            f"{FRAME_PERIOD * 1e3:g} ms frame (e.g. 0.004, 0.002, 0.001)"
+        )
+    # Drake's own check of the other settings (contact model, approximation, ...):
+    # applied to a throwaway plant (~0.03 ms), its message names the setting.
+    try:
+        ApplyMultibodyPlantConfig(plant, MultibodyPlant(step))
+    except RuntimeError as error:
+        first_line = str(error).strip().splitlines()[0]
+        raise ValueError(f"SceneConfig: plant: {first_line}") from None
+
+
+def _Choice(name: str, choices: tuple[str, ...]):
+    def check(value) -> None:
+        if value not in choices:
+            raise ValueError(f"SceneConfig: {name} = {value!r} is unknown; "
+                             f"choose one of {list(choices)}")
+    return check
+
+
+def _CheckSpinningFriction(value) -> None:
+    if not isinstance(value, bool | np.bool_):
+        raise ValueError(f"SceneConfig: spinning_friction = {value!r} must be true or false")
+
+
+_CHECKS = {
+    "plant": _CheckPlant,
+    "spinning_friction": _CheckSpinningFriction,
+    "spinning_model": _Choice("spinning_model", SPINNING_MODELS),
+    "link_drag": _Choice("link_drag", LINK_DRAG_MODELS),
+}
+"""Field name -> its check (ValueError naming the field)."""
 
 
 def _scene_config_from_yaml(text: str) -> SceneConfig:
     """The inverse of ``SceneConfig.__reduce__``."""
     from pydrake.common.yaml import yaml_load_typed
 
-    config = yaml_load_typed(schema=SceneConfig, data=text)
-    config.validate()
-    return config
+    return yaml_load_typed(schema=SceneConfig, data=text)

@@ -1,49 +1,55 @@
-"""One variation's scene as a composable Drake piece: :class:`CubeScene`.
+"""One variation's scene, added straight into a user's ``DiagramBuilder``: :class:`CubeScene`.
 
-A ``CubeScene`` builds a ``Diagram`` (its ``diagram``) holding the ``MultibodyPlant``
-and ``SceneGraph`` with the TriFinger, the stage and the cube loaded from SDF
-(``package://cc_drake/...``), the original's torque law
-(:func:`~cc_drake.systems.torque_law.MakeFingerTorqueLaw`) and
-spinning friction (:mod:`cc_drake.systems.table_spinning_friction`, or the per-contact
-:class:`~cc_drake.systems.spinning_friction.SpinningFriction`), for
-one set of :class:`~cc_drake.Factors`. Add it to any ``DiagramBuilder``
-(:func:`add_cube_scene`) and connect it by port name:
+:func:`add_cube_scene` adds to a ``DiagramBuilder`` the ``MultibodyPlant`` (named
+``plant``) and ``SceneGraph`` (``scene_graph``) with the TriFinger, the stage and the
+cube loaded from SDF (``package://cc_drake/...``), the original's torque law
+(:func:`~cc_drake.systems.torque_law.MakeFingerTorqueLaw`, ``torque_law``) and spinning
+friction (:mod:`cc_drake.systems.table_spinning_friction`, or the per-contact
+:class:`~cc_drake.systems.spinning_friction.SpinningFriction`; ``spinning_friction``),
+for one set of :class:`~cc_drake.Factors`. The systems sit in the user's builder
+itself, as ``RobotDiagramBuilder`` and manipulation's ``MakeHardwareStation`` put
+theirs, so Drake's own tools find them: ``AddDefaultVisualization(builder, meshcat)``,
+``MeshcatVisualizer``, ``ContactVisualizer``. The returned :class:`CubeScene` names the
+ports to connect:
 
-.. pydrake_system::
+======================  =====================================================  =========
+port                    what                                                   system
+======================  =====================================================  =========
+``joint_targets`` (in)  q* (9, rad), actuator order                            torque_law
+``cube_state``          (13,) [quaternion wxyz, p_WC (m), w_WC (rad/s),        plant
+                        v_WC (m/s)] (:mod:`cc_drake.episode` names the slices)
+``robot_state``         [q (9, rad); v (9, rad/s)]                             plant
+``joint_torques``       the motors' torques (9, N·m)                           torque_law
+``contact_results``     the plant's contact results                            plant
+``query_object``        the SceneGraph's query object, for a visualizer        scene_graph
+======================  =====================================================  =========
 
-    name: CubeScene
-    input_ports:
-    - joint_targets
-    output_ports:
-    - cube_state
-    - robot_state
-    - joint_torques
-    - contact_results
-    - query_object
+The default Context of the built diagram *is* the variation; nothing is to be called
+on a new Context. The cube's edge, mass and solid-box inertia are written into its
+SDF before parsing; gravity is set on the plant (plant-wide, so one plant per gravity
+value); the lateral friction coefficients of every geometry are assigned before any
+Context exists (:mod:`cc_drake.scene.friction`); spinning friction is built into the
+table model's gains, or is the per-contact system's default parameters; the start
+pose is the plant's default positions and the cube's default floating-base pose.
+``diagram.SetDefaultContext(context)`` puts a used Context back to the variation.
 
-``joint_targets``: q* (9, rad), actuator order. ``cube_state``: (13,) [quaternion
-wxyz, p_WC (m), w_WC (rad/s), v_WC (m/s)] (:mod:`cc_drake.episode` names the
-slices). ``robot_state``: [q (9, rad); v (9, rad/s)]. ``joint_torques``: the motors'
-torques (9, N·m). ``contact_results``: the plant's. ``query_object``: the SceneGraph's,
-for a visualizer.
+``prefinalize`` adds one's own models before the plant is finalized: it is called
+with the scene's ``Parser`` (``parser.plant()``, ``parser.scene_graph()``,
+``parser.builder()``; ``package://cc_drake`` registered) after the scene's models are
+loaded. The fingers' collision geometries come twice (a copy that touches only the
+cube and one that touches only the stage, :mod:`cc_drake.scene.friction`); a model
+added this way meets the stage copies only, so each finger link touches it once.
 
-Which factor goes where: the cube's edge is written into its SDF before parsing;
-gravity is set on the plant (plant-wide, so one plant per gravity value); the
-lateral friction coefficients of every geometry are assigned before any Context
-exists (:mod:`cc_drake.scene.friction`); spinning friction is built into the table
-model's gains; mass with its inertia, the per-contact model's coefficients and the
-start pose are Context values, applied by :meth:`CubeScene.SetFactors`.
-
-The scene is a plain ``Diagram`` made with ``DiagramBuilder.Build`` and a Python object
-beside it (the plant, the model instances, ``SetFactors``), not a Python subclass of
-``Diagram``: on drake 1.51.1 a subclass built with ``BuildInto`` is never freed, nor is
-the diagram it is added to, so building variations in a loop (the estimation's sbi
-baseline builds thousands) grew without bound (~4.7 MB a variation, measured; docs/rollout.md).
+:class:`CubeScene` is a Python object beside the systems, not a ``Diagram`` subclass:
+on drake 1.51.1 a subclass built with ``BuildInto`` is never freed, nor is the diagram
+it is added to, so building variations in a loop (the estimation's sbi baseline builds
+thousands) grew without bound (~4.7 MB a variation, measured; docs/rollout.md).
 """
 
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 
 from pydrake.geometry import (
     CollisionFilterDeclaration,
@@ -90,55 +96,113 @@ def start_height(size: float) -> float:
     return max(START_HEIGHT, size / 2.0)
 
 
-def cube_model_text(*, size: float) -> str:
-    """The cube's SDF (``cube.sdf``) with another edge length (m).
+def cube_model_text(*, size: float, mass: float | None = None) -> str:
+    """The cube's SDF (``cube.sdf``) with another edge length (m) and mass (kg).
 
-    >>> "0.05 0.05 0.05" in cube_model_text(size=0.05)
-    True
+    With ``mass``, the mass and the solid-box inertia m·a²/6 (kg·m², every axis; Drake's
+    ``SpatialInertia.SolidBoxWithMass``) are written too, so the plant's default inertia
+    is the variation's.
+
+    >>> text = cube_model_text(size=0.05, mass=0.1)
+    >>> "0.05 0.05 0.05" in text, "<mass>0.1</mass>" in text, "<izz>4.1666" in text
+    (True, True, True)
     """
     text = model_path("cube.sdf").read_text()
     text, boxes = re.subn(r"<size>[^<]*</size>", f"<size>{size!r} {size!r} {size!r}</size>", text)
     if boxes != 2:
         raise RuntimeError(f"cube.sdf: expected 2 box sizes, found {boxes}")
+    if mass is not None:
+        text, masses = re.subn(r"<mass>[^<]*</mass>", f"<mass>{mass!r}</mass>", text)
+        box = SpatialInertia.SolidBoxWithMass(mass, size, size, size)
+        moment = float(box.CalcRotationalInertia().get_moments()[0])
+        text, moments = re.subn(r"<(i[xyz]{2})>[^<]*</i[xyz]{2}>",
+                                lambda m: f"<{m[1]}>{moment if m[1][1] == m[1][2] else 0.0!r}"
+                                          f"</{m[1]}>", text)
+        if (masses, moments) != (1, 6):
+            raise RuntimeError(f"cube.sdf: expected 1 mass and 6 inertia entries, found "
+                               f"{masses} and {moments}")
     return text
 
 
 class CubeScene:
-    """The plant, scene graph, torque law and spinning friction of one variation.
-
-    Args:
-        factors: the causal factors of this copy of the scene.
-        config: simulation settings (``None``: :class:`SceneConfig` defaults).
+    """The plant, scene graph, torque law and spinning friction of one variation, in a
+    user's builder (made by :func:`add_cube_scene`).
 
     Attributes:
-        diagram: the scene's ``Diagram`` (named ``cube_scene``; the ports above): add it
-            to a builder with :func:`add_cube_scene` (or ``builder.AddSystem``).
-        plant, scene_graph: the plant (named ``plant``) and its SceneGraph.
+        plant, scene_graph: the plant and its SceneGraph (in the builder).
         robot, stage, cube: their model instances; ``cube_body`` the cube's body.
-        spinning_friction: the system, or ``None`` when the config turns it off.
+        torque_law: the torque law's system; ``spinning_friction`` the spinning-friction
+            system, or ``None`` when the config turns it off.
+        factors, config, name: as given.
     """
 
-    def __init__(self, factors: Factors, config: SceneConfig | None = None):
-        if not isinstance(factors, Factors):
-            raise TypeError(f"factors must be a cc_drake.Factors, not {type(factors).__name__}")
-        self.factors = factors
-        self.config = SceneConfig() if config is None else config
-        builder = DiagramBuilder()
+    def __init__(self, builder, factors: Factors, config: SceneConfig | None = None, *,
+                 name: str | None = None,
+                 prefinalize: Callable[[Parser], None] | None = None):
+        self.factors, self.config, self.name = _CheckArguments(
+            builder, factors, config, name, prefinalize)
+        own_names = _SystemNames(self.config)
+        prefix = "" if name is None else name + "."
+        taken = [prefix + n for n in own_names if builder.HasSubsystemNamed(prefix + n)]
+        if taken:
+            raise ValueError(
+                f"add_cube_scene: the builder already has a system named {taken[0]!r} "
+                f"(another scene?): give each scene of one builder its own name=")
+        before = set(builder.GetSystems())
         plant, scene_graph = AddMultibodyPlant(self.config.plant, builder)
         plant.set_name("plant")
         scene_graph.set_name("scene_graph")
-        parser = Parser(plant)
+        parser = Parser(builder, plant, scene_graph)
         configure_parser(parser)
         (self.robot,) = parser.AddModels(url=TRIFINGER_URL)
         (self.stage,) = parser.AddModels(url=STAGE_URL)
-        (self.cube,) = parser.AddModelsFromString(cube_model_text(size=factors.size), "sdf")
+        (self.cube,) = parser.AddModelsFromString(
+            cube_model_text(size=factors.size, mass=factors.mass), "sdf")
         self.plant, self.scene_graph = plant, scene_graph
         stage_copies = self._CopyFingerGeometries()
         plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, factors.gravity])
+        users = set(builder.GetSystems())
+        if prefinalize is not None:
+            prefinalize(parser)
+        users = set(builder.GetSystems()) - users
         plant.Finalize()
         self.cube_body = plant.GetBodyByName("cube", self.cube)
         self._AssignFriction(stage_copies)
+        self._FilterOwnModels(stage_copies)
+        self._SetDefaultPose()
+        self.torque_law = self._AddTorqueLaw(builder)
+        generalized_forces = self._AddForceSystems(builder)
+        self._ConnectGeneralizedForces(builder, generalized_forces)
+        self._inputs = {"joint_targets": self.torque_law.GetInputPort("joint_targets")}
+        self._outputs = {
+            "cube_state": plant.get_state_output_port(self.cube),
+            "robot_state": plant.get_state_output_port(self.robot),
+            "joint_torques": self.torque_law.GetOutputPort("torque"),
+            "contact_results": plant.get_contact_results_output_port(),
+            "query_object": scene_graph.get_query_output_port(),
+        }
+        for system in set(builder.GetSystems()) - before - users:
+            system.set_name(prefix + system.get_name())
 
+    def GetInputPort(self, name: str):
+        """The input port ``name`` (``joint_targets``: the torque law's)."""
+        return _Port(self._inputs, name, "input")
+
+    def GetOutputPort(self, name: str):
+        """The output port ``name`` (``cube_state``, ``robot_state``, ``joint_torques``,
+        ``contact_results``, ``query_object``): the plant's, the torque law's or the
+        scene graph's own port."""
+        return _Port(self._outputs, name, "output")
+
+    def _SetDefaultPose(self) -> None:
+        """The start pose as the plant's defaults: robot q, the cube resting at rest."""
+        self.plant.SetDefaultPositions(self.robot, START_POSITIONS)
+        self.plant.SetDefaultFloatingBaseBodyPose(
+            self.cube_body, RigidTransform([0.0, 0.0, start_height(self.factors.size)]))
+
+    def _AddTorqueLaw(self, builder):
+        """The torque law, fed by the robot's state, driving the robot's actuation."""
+        plant = self.plant
         joint_drag = self.config.link_drag == "joint"
         gains = TorqueLawGains() if joint_drag else TorqueLawGains(link_drag=(0.0, 0.0, 0.0))
         torque_law = builder.AddSystem(MakeFingerTorqueLaw(gains))
@@ -146,28 +210,25 @@ class CubeScene:
                         torque_law.GetInputPort("robot_state"))
         builder.Connect(torque_law.GetOutputPort("torque"),
                         plant.get_actuation_input_port(self.robot))
-        builder.ExportInput(torque_law.GetInputPort("joint_targets"), "joint_targets")
-        generalized_forces = self._AddForceSystems(builder)
-        self._ConnectGeneralizedForces(builder, generalized_forces)
-        builder.ExportOutput(plant.get_state_output_port(self.cube), "cube_state")
-        builder.ExportOutput(plant.get_state_output_port(self.robot), "robot_state")
-        builder.ExportOutput(torque_law.GetOutputPort("torque"), "joint_torques")
-        builder.ExportOutput(plant.get_contact_results_output_port(), "contact_results")
-        builder.ExportOutput(scene_graph.get_query_output_port(), "query_object")
-        self.diagram = builder.Build()
-        self.diagram.set_name("cube_scene")
+        return torque_law
 
-    def GetInputPort(self, name: str):
-        """The diagram's input port ``name`` (``joint_targets``)."""
-        return self.diagram.GetInputPort(name)
+    def _FilterOwnModels(self, stage_copies: list) -> None:
+        """A model added by ``prefinalize`` meets each finger link once: the stage copy."""
+        inspector = self.scene_graph.model_inspector()
+        scene = set(self._ProximityIds(self.robot) + self._ProximityIds(self.cube)
+                    + self._ProximityIds(self.stage))
+        own = [g for g in inspector.GetAllGeometryIds(Role.kProximity) if g not in scene]
+        if own:
+            finger_ids = [g for g in self._ProximityIds(self.robot) if g not in set(stage_copies)]
+            self.scene_graph.collision_filter_manager().Apply(
+                CollisionFilterDeclaration().ExcludeBetween(GeometrySet(finger_ids),
+                                                            GeometrySet(own)))
 
-    def GetOutputPort(self, name: str):
-        """The diagram's output port ``name`` (``cube_state``, ``robot_state``, ...)."""
-        return self.diagram.GetOutputPort(name)
-
-    def GetMyContextFromRoot(self, root_context):
-        """The scene diagram's Context inside ``root_context``."""
-        return self.diagram.GetMyContextFromRoot(root_context)
+    def _PerContactParameters(self) -> dict[str, float]:
+        """The per-contact spinning-friction system's default parameters."""
+        f, pairs = self.factors, self._SpinningPairs()
+        return {"mu_stage": pairs["cube_stage"], "mu_finger": pairs["cube_finger"],
+                "inertia": f.mass * f.size**2 / 6.0}
 
     def _AddForceSystems(self, builder) -> list:
         """Adds spinning friction and the exact link drag (as configured); returns their
@@ -182,7 +243,8 @@ class CubeScene:
                 contacts = (plant.get_generalized_contact_forces_output_port(self.cube),
                             "contact_force")
             else:
-                spin = SpinningFriction(plant, self.scene_graph, self.cube_body, self.robot)
+                spin = SpinningFriction(plant, self.scene_graph, self.cube_body, self.robot,
+                                        **self._PerContactParameters())
                 contacts = (plant.get_contact_results_output_port(), "contact_results")
             self.spinning_friction = builder.AddSystem(spin)
             spin.set_name("spinning_friction")
@@ -256,37 +318,68 @@ class CubeScene:
         return spinning_pairs(lateral_friction=self.factors.lateral_friction,
                               spinning_friction=self.factors.spinning_friction)
 
-    def SetFactors(self, root_context) -> None:
-        """Writes mass and inertia, spinning friction and the start pose into a Context.
-
-        Args:
-            root_context: the Context of the diagram holding this scene (or its own).
-        """
-        f = self.factors
-        plant_context = self.plant.GetMyMutableContextFromRoot(root_context)
-        self.cube_body.SetSpatialInertiaInBodyFrame(
-            plant_context, SpatialInertia.SolidBoxWithMass(f.mass, f.size, f.size, f.size))
-        if isinstance(self.spinning_friction, SpinningFriction):
-            pairs = self._SpinningPairs()
-            self.spinning_friction.SetParameters(
-                self.spinning_friction.GetMyMutableContextFromRoot(root_context),
-                mu_stage=pairs["cube_stage"], mu_finger=pairs["cube_finger"],
-                inertia=f.mass * f.size**2 / 6.0)
-        self.plant.SetPositions(plant_context, self.robot, START_POSITIONS)
-        self.plant.SetFreeBodyPose(
-            plant_context, self.cube_body, RigidTransform([0.0, 0.0, start_height(f.size)]))
-
 
 def add_cube_scene(builder, factors: Factors, config: SceneConfig | None = None, *,
-                   name: str = "cube_scene") -> CubeScene:
-    """Adds one variation's :class:`CubeScene` (its ``diagram``) to ``builder``; returns it.
+                   name: str | None = None,
+                   prefinalize: Callable[[Parser], None] | None = None) -> CubeScene:
+    """Adds one variation's plant, scene graph, torque law and spinning friction to
+    ``builder``; returns the :class:`CubeScene` that names their ports.
+
+    Args:
+        builder: the user's ``DiagramBuilder`` (not yet built).
+        factors: the causal factors of this copy of the scene.
+        config: simulation settings (``None``: :class:`SceneConfig` defaults); validated
+            here, before anything is added.
+        name: ``None``: the systems are named ``plant``, ``scene_graph``,
+            ``torque_law``, ``spinning_friction``, ... (the names Drake's
+            ``AddDefaultVisualization`` looks for); a name prefixes them
+            (``"left"``: ``left.plant``), so that several scenes fit one builder.
+        prefinalize: called with the scene's ``Parser`` before the plant is finalized,
+            to add one's own models (see the module docstring).
 
     Connect by name, e.g. ``builder.Connect(source.get_output_port(),
-    scene.GetInputPort("joint_targets"))``; after building, call
-    ``scene.SetFactors(root_context)`` on every new Context.
-    """
-    scene = CubeScene(factors, config)
-    builder.AddSystem(scene.diagram)
-    scene.diagram.set_name(name)
-    return scene
+    scene.GetInputPort("joint_targets"))``. The built diagram's default Context is
+    the variation: nothing else to call.
 
+    Raises:
+        TypeError, ValueError: a bad argument, or a name already in the builder (a
+            second scene without ``name=``), before anything is added.
+    """
+    return CubeScene(builder, factors, config, name=name, prefinalize=prefinalize)
+
+
+def _CheckArguments(builder, factors, config, name, prefinalize):
+    """(factors, config, name) checked, the config validated; TypeError/ValueError."""
+    if not isinstance(builder, DiagramBuilder):
+        raise TypeError(f"builder must be a pydrake DiagramBuilder, not {type(builder).__name__}")
+    if not isinstance(factors, Factors):
+        raise TypeError(f"factors must be a cc_drake.Factors, not {type(factors).__name__}")
+    config = SceneConfig() if config is None else config
+    if not isinstance(config, SceneConfig):
+        raise TypeError(f"config must be a cc_drake.scene.SceneConfig, not {type(config).__name__}")
+    config.validate()
+    if name is not None and not (isinstance(name, str) and name.strip()):
+        raise ValueError(f"name = {name!r} is invalid: must be None or a non-empty string")
+    if prefinalize is not None and not callable(prefinalize):
+        raise TypeError(f"prefinalize must be callable (it gets the Parser), not "
+                        f"{type(prefinalize).__name__}")
+    return factors, config, name
+
+
+def _SystemNames(config: SceneConfig) -> list[str]:
+    """The names of the systems a scene of ``config`` adds (before a name prefix)."""
+    names = ["plant", "scene_graph", "torque_law"]
+    if config.spinning_friction:
+        names.append("spinning_friction")
+    if config.link_drag == "exact":
+        names.append("link_drag")
+    if config.spinning_friction and config.link_drag == "exact":
+        names.append("generalized_forces")
+    return names
+
+
+def _Port(ports: dict, name: str, kind: str):
+    if name not in ports:
+        raise ValueError(f"CubeScene has no {kind} port {name!r}; its {kind} ports: "
+                         f"{', '.join(ports)}")
+    return ports[name]

@@ -1,6 +1,6 @@
 """One variation, ready to run plans: a :class:`CubeScene`, its plan source and loggers.
 
-A :class:`Variation` is the diagram of one cube: the
+A :class:`Variation` is the diagram of one cube: the systems of the
 :class:`~cc_drake.scene.diagram.CubeScene` of its factors, the open-loop
 ``plan_source`` (a ``TrajectorySource``) feeding the scene's ``joint_targets``, and
 two ``VectorLogSink`` loggers sampling the cube's and the robot's state every 4 ms
@@ -48,9 +48,9 @@ class Variation:
         self.factors = factors
         self.config = config if config is not None else SceneConfig()
         self._Build()
+        # The diagram's default Context is the variation (factors and start pose).
         self.simulator = Simulator(self.diagram)
         self.context = self.simulator.get_mutable_context()
-        self._ApplyFactors()
         # Keep copies of the start state only: the parameters never change, and
         # copying them copies the SceneGraph's proximity engine for nothing.
         self._initial_discrete_state = self.context.get_discrete_state().Clone()
@@ -72,10 +72,6 @@ class Variation:
         self.robot_logger.set_name("robot_logger")
         self.diagram = builder.Build()
         self.diagram.set_name("cc_drake_variation")
-
-    def _ApplyFactors(self) -> None:
-        """Writes mass and inertia, spinning friction and the start pose into the Context."""
-        self.scene.SetFactors(self.context)
 
     def reset(self) -> None:
         """Restores the start state (time 0, start pose) and clears the logs.

@@ -2,8 +2,10 @@
 
 Drake draws a diagram itself (``System.GetGraphvizString``): one node per
 system, headed by its class and its name (``plan_source``, ``plant``,
-``scene_graph``, ``spinning_friction``, ``cube_logger``, ``robot_logger``),
-one row per port, one edge per connection. This module adds a caption with
+``scene_graph``, ``torque_law``, ``spinning_friction``, ``cube_logger``,
+``robot_logger``: the scene's systems sit in the variation's own diagram), one row
+per port, one edge per connection; depth 2 opens the torque law's and the table
+spinning friction's own diagrams. This module adds a caption with
 the variation's factors and writes it through :func:`cc_drake.dag.write_dag`
 (``.dot`` always; ``.svg``/``.png``/``.pdf`` with Graphviz).
 
@@ -83,7 +85,8 @@ def variation_diagram_dot(
         config: a :class:`cc_drake.scene.SceneConfig`, ``None`` for the defaults
             (with ``spinning_friction=False`` the system is absent).
         max_depth: how deep nested diagrams are drawn (1: the variation's own
-            systems).
+            systems, the plant and scene graph among them; 2: also the gains inside
+            the torque law and the table spinning friction).
         split_plant: draw the plant as two nodes, inputs and outputs (Drake's
             ``"split": "I/O"`` option), which untangles the feedback loops.
     Returns:

@@ -83,7 +83,7 @@ def test_a_config_file_overlays_the_profile(tmp_path):
     [
         ("scene:\n  plant:\n    time_stp: 0.001\n", "scene.plant.time_stp: unknown key"),
         ("cem:\n  n_plans: many\n", "cem.n_plans: expected an integer, got 'many'"),
-        ("scene:\n  plant:\n    time_step: 0.003\n", "scene: SceneConfig: plant.time_step"),
+        ("scene:\n  plant:\n    time_step: 0.003\n", "SceneConfig: plant.time_step"),
         ("scorer:\n  gamma: -1\n", "scorer: gamma must be a finite number > 0"),
         ("objects:\n  fit: [1]\n", "objects.fit = [1] is invalid"),
         ("colour: red\n", "colour: unknown key"),

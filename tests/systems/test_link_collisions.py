@@ -29,8 +29,8 @@ def test_each_link_touches_a_cube_pressed_against_it(variation, link):
     X_WB = plant.EvalBodyPoseInWorld(context, body)
     p_WC = X_WB.multiply(centroid_B) + np.array([0.0, 0.0, 0.01])
     plant.SetFreeBodyPose(context, variation.cube_body, RigidTransform(p_WC))
-    query = variation.scene.GetOutputPort("query_object").Eval(
-        variation.scene.GetMyContextFromRoot(variation.context))
+    query_port = variation.scene.GetOutputPort("query_object")
+    query = query_port.Eval(query_port.get_system().GetMyContextFromRoot(variation.context))
     pairs = {frozenset((p.id_A, p.id_B)) for p in query.ComputePointPairPenetration()}
     cube_geometry = variation.scene._ProximityIds(variation.cube)[0]
     assert frozenset((geometry, cube_geometry)) in pairs

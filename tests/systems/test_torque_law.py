@@ -46,10 +46,11 @@ def test_the_pd_reaches_its_target_within_the_torque_limit():
     variation.begin()
     variation.plan_source.set_plan(np.tile(_Action(target), (6, 1)))
     torque_port = variation.scene.GetOutputPort("joint_torques")
-    torques = [torque_port.Eval(variation.scene.GetMyContextFromRoot(variation.context))]
+    law_context = torque_port.get_system().GetMyContextFromRoot(variation.context)
+    torques = [torque_port.Eval(law_context)]
     for frame in range(1, 199):
         variation.simulator.AdvanceTo(frame * FRAME_PERIOD)
-        torques.append(torque_port.Eval(variation.scene.GetMyContextFromRoot(variation.context)))
+        torques.append(torque_port.Eval(law_context))
     torques = np.array(torques)
     q = variation.episode().robot_states[-1, :9]
     assert q[0] == pytest.approx(0.3, abs=0.02)

@@ -18,34 +18,33 @@ from cc_drake.viz.diagram import (
 
 SYSTEMS = {
     "plan_source": "TrajectorySource",
-    "cube_scene": "Diagram",
-    "cube_logger": "VectorLogSink",
-    "robot_logger": "VectorLogSink",
-}
-"""A variation's own systems (depth 1): the scene is one composable diagram."""
-
-WIRES = {
-    ("plan_source", "y0", "cube_scene", "joint_targets"),
-    ("cube_scene", "cube_state", "cube_logger", "data"),
-    ("cube_scene", "robot_state", "robot_logger", "data"),
-}
-"""Connected by the scene's exported port names."""
-
-INSIDE = {
     "plant": "MultibodyPlant",
     "scene_graph": "SceneGraph",
     "torque_law": "Diagram",
     "spinning_friction": "Diagram",
+    "cube_logger": "VectorLogSink",
+    "robot_logger": "VectorLogSink",
 }
+"""A variation's systems (depth 1): the scene's plant, scene graph and systems sit in
+the variation's own builder."""
 
-INSIDE_WIRES = {
+WIRES = {
+    ("plan_source", "y0", "torque_law", "joint_targets"),
+    ("plant", "cube_state", "cube_logger", "data"),
+    ("plant", "trifinger_state", "robot_logger", "data"),
     ("torque_law", "torque", "plant", "trifinger_actuation"),
     ("plant", "trifinger_state", "torque_law", "robot_state"),
     ("plant", "cube_state", "spinning_friction", "cube_state"),
     ("plant", "cube_generalized_contact_forces", "spinning_friction", "contact_force"),
     ("spinning_friction", "generalized_force", "plant", "applied_generalized_force"),
+    ("plant", "geometry_pose", "scene_graph", "plant_pose"),
+    ("plant", "deformable_body_configuration", "scene_graph", "plant_configuration"),
+    ("scene_graph", "query", "plant", "geometry_query"),
 }
-"""Inside the scene (depth 2)."""
+"""Connected by the plant's and the scene's systems' port names."""
+
+INSIDE = {"kp_target": "MatrixGain", "select": "MatrixGain"}
+"""Inside the torque law and the spinning friction (depth 2)."""
 
 needs_graphviz = pytest.mark.skipif(
     shutil.which("dot") is None,
@@ -65,16 +64,16 @@ def test_dot_file_has_the_systems_and_their_connections(tmp_path):
     assert graph.get_type() == "digraph"
     parsed = parse_diagram_dot(text)
     assert parsed.systems == SYSTEMS
-    wires = _Wires(parsed.connections)
-    assert WIRES == wires
+    assert _Wires(parsed.connections) == WIRES
     assert "mass 0.1 kg" in text and "gravity -4 m/s²" in text
 
 
-def test_the_scene_inside_and_the_split_plant_keep_the_wiring():
-    for split in (False, True):
-        parsed = parse_diagram_dot(variation_diagram_dot(max_depth=2, split_plant=split))
-        assert INSIDE.items() <= parsed.systems.items()
-        assert INSIDE_WIRES <= _Wires(parsed.connections)
+def test_the_systems_inside_and_the_split_plant_keep_the_wiring():
+    parsed = parse_diagram_dot(variation_diagram_dot(split_plant=True))
+    assert _Wires(parsed.connections) == WIRES
+    inside = parse_diagram_dot(variation_diagram_dot(max_depth=2))
+    assert INSIDE.items() <= inside.systems.items()
+    assert ("kp_target", "y0", "pd", "u0") in _Wires(inside.connections)
 
 
 def test_without_spinning_friction_the_system_is_absent():
