@@ -51,6 +51,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable
 
+import numpy as np
 from pydrake.geometry import (
     CollisionFilterDeclaration,
     GeometrySet,
@@ -65,7 +66,7 @@ from pydrake.multibody.tree import SpatialInertia
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import Adder
 
-from cc_drake.episode import START_POSITIONS
+from cc_drake.episode import FRAME_PERIOD, START_POSITIONS
 from cc_drake.factors import Factors
 from cc_drake.models import STAGE_URL, TRIFINGER_URL, configure_parser, model_path
 from cc_drake.scene.config import SceneConfig
@@ -73,12 +74,22 @@ from cc_drake.scene.friction import drake_coefficients, spinning_pairs
 from cc_drake.systems.link_drag import LinkDrag
 from cc_drake.systems.spinning_friction import SpinningFriction
 from cc_drake.systems.table_spinning_friction import MakeTableSpinningFriction
+from cc_drake.systems.torque_hold import TorqueHold
 from cc_drake.systems.torque_law import MakeFingerTorqueLaw, TorqueLawGains
 
 START_HEIGHT = 0.0325
 """Height (m) of the cube's centre at the start. The original starts every cube where
 CausalWorld's default 0.065 m cube rests, whatever its size: a smaller cube drops
 onto the table (0.05 m: 7.5 mm, ~40 ms); see :func:`start_height` for larger ones."""
+
+CUBE_SPHERE_RADIUS = 0.001
+"""Radius (m) of the contact spheres of ``SceneConfig(cube_contact="spheres")``."""
+CUBE_FACE_PROUD = 0.0002
+"""How far (m) a face-centre sphere stands out of the face."""
+CUBE_SPHERE_STIFFNESS = 1e5
+"""Point-contact stiffness (N/m) of the cube's spheres."""
+CUBE_SPHERE_DISSIPATION = 10.0
+"""Hunt–Crossley dissipation (s/m) of the cube's spheres (the box's)."""
 
 STAGE_COPY_SUFFIX = "::stage"
 """Name suffix of the finger collision geometries that touch only the stage."""
@@ -96,7 +107,8 @@ def start_height(size: float) -> float:
     return max(START_HEIGHT, size / 2.0)
 
 
-def cube_model_text(*, size: float, mass: float | None = None) -> str:
+def cube_model_text(*, size: float, mass: float | None = None,
+                    contact: str = "hydroelastic") -> str:
     """The cube's SDF (``cube.sdf``) with another edge length (m) and mass (kg).
 
     With ``mass``, the mass and the solid-box inertia m·a²/6 (kg·m², every axis; Drake's
@@ -121,6 +133,11 @@ def cube_model_text(*, size: float, mass: float | None = None) -> str:
         if (masses, moments) != (1, 6):
             raise RuntimeError(f"cube.sdf: expected 1 mass and 6 inertia entries, found "
                                f"{masses} and {moments}")
+    if contact in ("point", "spheres"):
+        text, tags = re.subn(r"\s*<drake:(compliant_hydroelastic/|hydroelastic_modulus>[^<]*"
+                             r"</drake:hydroelastic_modulus)>", "", text)
+        if tags != 2:
+            raise RuntimeError(f"cube.sdf: expected 2 hydroelastic tags, found {tags}")
     return text
 
 
@@ -156,10 +173,12 @@ class CubeScene:
         configure_parser(parser)
         (self.robot,) = parser.AddModels(url=TRIFINGER_URL)
         (self.stage,) = parser.AddModels(url=STAGE_URL)
-        (self.cube,) = parser.AddModelsFromString(
-            cube_model_text(size=factors.size, mass=factors.mass), "sdf")
+        (self.cube,) = parser.AddModelsFromString(cube_model_text(
+            size=factors.size, mass=factors.mass, contact=self.config.cube_contact), "sdf")
         self.plant, self.scene_graph = plant, scene_graph
         stage_copies = self._CopyFingerGeometries()
+        self._cube_spheres = (self._AddCubeSpheres(factors.size)
+                              if self.config.cube_contact == "spheres" else [])
         plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, factors.gravity])
         users = set(builder.GetSystems())
         if prefinalize is not None:
@@ -170,14 +189,14 @@ class CubeScene:
         self._AssignFriction(stage_copies)
         self._FilterOwnModels(stage_copies)
         self._SetDefaultPose()
-        self.torque_law = self._AddTorqueLaw(builder)
+        self.torque_law, torque = self._AddTorqueLaw(builder)
         generalized_forces = self._AddForceSystems(builder)
         self._ConnectGeneralizedForces(builder, generalized_forces)
         self._inputs = {"joint_targets": self.torque_law.GetInputPort("joint_targets")}
         self._outputs = {
             "cube_state": plant.get_state_output_port(self.cube),
             "robot_state": plant.get_state_output_port(self.robot),
-            "joint_torques": self.torque_law.GetOutputPort("torque"),
+            "joint_torques": torque,
             "contact_results": plant.get_contact_results_output_port(),
             "query_object": scene_graph.get_query_output_port(),
         }
@@ -201,25 +220,35 @@ class CubeScene:
             self.cube_body, RigidTransform([0.0, 0.0, start_height(self.factors.size)]))
 
     def _AddTorqueLaw(self, builder):
-        """The torque law, fed by the robot's state, driving the robot's actuation."""
+        """The torque law, fed by the robot's state, driving the robot's actuation (held
+        for 4 ms when configured); returns it and the torque port that drives the plant."""
         plant = self.plant
         joint_drag = self.config.link_drag == "joint"
         gains = TorqueLawGains() if joint_drag else TorqueLawGains(link_drag=(0.0, 0.0, 0.0))
         torque_law = builder.AddSystem(MakeFingerTorqueLaw(gains))
         builder.Connect(plant.get_state_output_port(self.robot),
                         torque_law.GetInputPort("robot_state"))
-        builder.Connect(torque_law.GetOutputPort("torque"),
-                        plant.get_actuation_input_port(self.robot))
-        return torque_law
+        torque = torque_law.GetOutputPort("torque")
+        if self.config.hold_torque and plant.time_step() < FRAME_PERIOD * (1.0 - 1e-9):
+            hold = builder.AddSystem(TorqueHold(plant.num_actuated_dofs(self.robot), FRAME_PERIOD,
+                                                 plant.time_step()))
+            hold.set_name("torque_hold")
+            builder.Connect(torque, hold.GetInputPort("torque"))
+            torque = hold.GetOutputPort("held_torque")
+        builder.Connect(torque, plant.get_actuation_input_port(self.robot))
+        return torque_law, torque
 
     def _FilterOwnModels(self, stage_copies: list) -> None:
-        """A model added by ``prefinalize`` meets each finger link once: the stage copy."""
+        """A model added by ``prefinalize`` meets each finger link once: its stage copy
+        where it has one (``SceneConfig.finger_stage``), else its cube copy."""
         inspector = self.scene_graph.model_inspector()
         scene = set(self._ProximityIds(self.robot) + self._ProximityIds(self.cube)
                     + self._ProximityIds(self.stage))
         own = [g for g in inspector.GetAllGeometryIds(Role.kProximity) if g not in scene]
         if own:
-            finger_ids = [g for g in self._ProximityIds(self.robot) if g not in set(stage_copies)]
+            copied = {inspector.GetFrameId(g) for g in stage_copies}
+            finger_ids = [g for g in self._ProximityIds(self.robot)
+                          if g not in set(stage_copies) and inspector.GetFrameId(g) in copied]
             self.scene_graph.collision_filter_manager().Apply(
                 CollisionFilterDeclaration().ExcludeBetween(GeometrySet(finger_ids),
                                                             GeometrySet(own)))
@@ -283,7 +312,11 @@ class CubeScene:
         """Registers a stage-only copy of every finger collision geometry (before Finalize)."""
         inspector = self.scene_graph.model_inspector()
         copies = []
+        if self.config.finger_stage == "none":
+            return copies
         for geometry_id in self._ProximityIds(self.robot):
+            if self.config.finger_stage == "lower" and "_lower_" not in inspector.GetName(geometry_id):
+                continue
             body = self.plant.GetBodyFromFrameId(inspector.GetFrameId(geometry_id))
             copies.append(self.plant.RegisterCollisionGeometry(
                 body, inspector.GetPoseInFrame(geometry_id), inspector.GetShape(geometry_id),
@@ -291,20 +324,51 @@ class CubeScene:
                 ProximityProperties(inspector.GetProximityProperties(geometry_id))))
         return copies
 
+    def _AddCubeSpheres(self, size: float) -> list:
+        """The cube's contact with the stage as point contacts of small spheres (before
+        Finalize): one at each corner and one at each face centre, the face spheres
+        standing ``CUBE_FACE_PROUD`` out of the face, so that a cube lying flat rests on
+        its face centre alone, as Bullet's does (one contact point: lateral friction
+        gives no torsion), and a tilted one on its corners."""
+        from pydrake.geometry import Sphere
+
+        properties = ProximityProperties()
+        properties.AddProperty("material", "point_contact_stiffness", CUBE_SPHERE_STIFFNESS)
+        properties.AddProperty("material", "hunt_crossley_dissipation", CUBE_SPHERE_DISSIPATION)
+        properties.AddProperty("material", "coulomb_friction", CoulombFriction(1.0, 1.0))
+        r, half = CUBE_SPHERE_RADIUS, size / 2.0
+        centres = [np.array([x, y, z]) * (half - r)
+                   for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
+        for axis in range(3):
+            for sign in (-1.0, 1.0):
+                centre = np.zeros(3)
+                centre[axis] = sign * (half - r + CUBE_FACE_PROUD)
+                centres.append(centre)
+        return [self.plant.RegisterCollisionGeometry(
+            self.plant.GetBodyByName("cube", self.cube), RigidTransform(centre), Sphere(r),
+            f"cube_sphere_{index}", ProximityProperties(properties))
+            for index, centre in enumerate(centres)]
+
     def _AssignFriction(self, stage_copies: list) -> None:
         """Every geometry's Coulomb coefficient and the filters that make each pair exact."""
         mu = drake_coefficients(self.factors.lateral_friction)
         finger_ids = [g for g in self._ProximityIds(self.robot) if g not in set(stage_copies)]
-        cube_ids = self._ProximityIds(self.cube)
+        spheres = set(self._cube_spheres)
+        cube_spheres = [g for g in self._ProximityIds(self.cube) if g in spheres]
+        cube_ids = [g for g in self._ProximityIds(self.cube) if g not in spheres]
         stage_ids = self._ProximityIds(self.stage)
-        for ids, value in ((cube_ids, mu.cube), (stage_ids, mu.stage),
+        for ids, value in ((cube_ids + cube_spheres, mu.cube), (stage_ids, mu.stage),
                            (finger_ids, mu.finger_cube), (stage_copies, mu.finger_stage)):
             for geometry_id in ids:
                 self._SetFriction(geometry_id, value)
         filters = (CollisionFilterDeclaration()
                    .ExcludeBetween(GeometrySet(finger_ids), GeometrySet(stage_ids + stage_copies))
                    .ExcludeWithin(GeometrySet(finger_ids))
-                   .ExcludeBetween(GeometrySet(stage_copies), GeometrySet(cube_ids)))
+                   .ExcludeBetween(GeometrySet(stage_copies), GeometrySet(cube_ids + cube_spheres)))
+        if cube_spheres:
+            filters.ExcludeBetween(GeometrySet(cube_ids), GeometrySet(stage_ids))
+            filters.ExcludeBetween(GeometrySet(cube_spheres), GeometrySet(finger_ids))
+            filters.ExcludeWithin(GeometrySet(cube_ids + cube_spheres))
         self.scene_graph.collision_filter_manager().Apply(filters)
 
     def _SetFriction(self, geometry_id, mu: float) -> None:
@@ -369,6 +433,8 @@ def _CheckArguments(builder, factors, config, name, prefinalize):
 def _SystemNames(config: SceneConfig) -> list[str]:
     """The names of the systems a scene of ``config`` adds (before a name prefix)."""
     names = ["plant", "scene_graph", "torque_law"]
+    if config.hold_torque and config.plant.time_step < FRAME_PERIOD * (1.0 - 1e-9):
+        names.append("torque_hold")
     if config.spinning_friction:
         names.append("spinning_friction")
     if config.link_drag == "exact":
