@@ -121,7 +121,7 @@ def build_tree(
 
             def on_row(row, node=node):
                 bar.update(1)
-                bar.set_postfix(best=f"{row.best_so_far:.3f}", c=f"{row.f1:.2f}")
+                bar.set_postfix(best=f"{row.best_so_far:.3f}", f1=f"{row.f1:.2f}")
                 if callback is not None:
                     callback(node, row)
 
@@ -183,8 +183,9 @@ def _build_node(config, node, interval, folder, store, planner, engines, on_row)
         "reference_accuracy": classifier.reference_accuracy,
         "threshold": classifier.threshold,
         "degenerate": classifier.degenerate, "reference_failures": classifier.n_failed,
-        "best_reward": outcome.best_reward, "best_c": outcome.best_info.get("f1", math.nan),
-        "best_s": outcome.best_info.get("silhouette", math.nan), "best_iteration": outcome.best_iteration,
+        "best_reward": outcome.best_reward, "best_f1": outcome.best_info.get("f1", math.nan),
+        "best_silhouette": outcome.best_info.get("silhouette", math.nan),
+        "best_iteration": outcome.best_iteration,
         "episodes": node_episodes(config), "factor_columns": list(FACTOR_NAMES),
         "search_seconds": sum(r.seconds for r in store.rows),
         "seconds_this_session": time.perf_counter() - start,
@@ -230,7 +231,14 @@ def _write_build_summary(out: Path, tree: PlanTree) -> None:
         "episodes": int(sum(info["episodes"] for info in nodes)),
         "episodes_per_node": nodes[0]["episodes"],
         "search_seconds": float(sum(info["search_seconds"] for info in nodes)),
-        "node_scores": {info["node"]: {"f1": info["best_c"], "silhouette": info["best_s"],
+        "node_scores": {info["node"]: {"f1": _Legacy(info, "best_f1", "best_c"),
+                                       "silhouette": _Legacy(info, "best_silhouette", "best_s"),
                                        "reference_accuracy": info["reference_accuracy"],
                                        "degenerate": info["degenerate"]} for info in nodes},
     })
+
+
+def _Legacy(info: dict, key: str, old_key: str):
+    """``info[key]``, or ``info[old_key]`` in a node.json written before the rename (the
+    trees committed under docs/results/ hold ``best_c`` and ``best_s``)."""
+    return info[key] if key in info else info[old_key]
