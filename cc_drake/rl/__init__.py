@@ -5,6 +5,10 @@
 - :class:`ScorerReward`: the default reward, the scorer's R on (fit, evaluation) parts.
 - :func:`cube_features`, :func:`batch_observation`, :func:`knot_observation`: the
   observations ("batch" and "knot"), for reuse.
+- Importing this package registers the environment with gymnasium as
+  ``cc_drake/CausalCuriosity-v0``: ``gymnasium.make("cc_drake/CausalCuriosity-v0",
+  factor="mass")`` (:mod:`cc_drake.rl.registration`, which also says what SB3's
+  ``n_steps`` costs here).
 
 The PPO planner built on it is :class:`cc_drake.planners.ppo.PPOPlanner`;
 :mod:`cc_drake.experiment.ppo_planner` plugs it into the experiment runner (it imports
@@ -22,8 +26,12 @@ from cc_drake.rl.env import (
     cube_features,
     knot_observation,
 )
+from cc_drake.rl.registration import ENV_ID, make_causal_curiosity_env, register
+
+register()
 
 __all__ = [
+    "ENV_ID",
     "FEATURES",
     "OBSERVATION_DIM",
     "OBSERVATIONS",
@@ -33,4 +41,6 @@ __all__ = [
     "batch_observation",
     "cube_features",
     "knot_observation",
+    "make_causal_curiosity_env",
+    "register",
 ]
