@@ -145,9 +145,9 @@ def run_scoring_bench(*, repeats: int = 5, seed: int = 0) -> dict:
             "median_cpu_ms": float(np.median(timings[name]["cpu"])),
             "times_ms": timings[name]["wall"],
             "cpu_times_ms": timings[name]["cpu"],
-            "c": results[name].f1,
-            "s": results[name].silhouette,
-            "r": results[name].reward,
+            "f1": results[name].f1,
+            "silhouette": results[name].silhouette,
+            "reward": results[name].reward,
             "degenerate": results[name].degenerate,
         }
         for name in scorers
@@ -188,7 +188,8 @@ def format_scoring_bench(result: dict) -> str:
         entry = result[name]
         lines.append(
             f"{name:<13} {entry['median_ms']:>9.1f} {entry['median_cpu_ms']:>9.1f} "
-            f"{entry['c']:>6.3f} {entry['s']:>7.3f} {entry['r']:>7.3f}  {entry['recipe']}"
+            f"{entry['f1']:>6.3f} {entry['silhouette']:>7.3f} {entry['reward']:>7.3f}  "
+            f"{entry['recipe']}"
             + (f" [degenerate: {entry['degenerate']}]" if entry["degenerate"] else "")
         )
     lines.append(
@@ -220,8 +221,8 @@ def _scores(scorer: Scorer, seeds, variant, scale: float = 1.0) -> dict:
         rows.append((result.f1, result.silhouette, 1e3 * (time.perf_counter() - start)))
     rows = np.array(rows)
     sem = rows.std(axis=0) / np.sqrt(max(1, len(rows) - 1))
-    return {"c": rows[:, 0].mean(), "c_sem": sem[0], "s": rows[:, 1].mean(),
-            "s_sem": sem[1], "ms": rows[:, 2].mean(),
+    return {"f1": rows[:, 0].mean(), "f1_sem": sem[0], "silhouette": rows[:, 1].mean(),
+            "silhouette_sem": sem[1], "ms": rows[:, 2].mean(),
             "degenerate": sum(scorer.degenerate_counts.values())}
 
 
@@ -312,7 +313,7 @@ def format_gamma_study(study: dict) -> str:
     lines = [f"Means ± standard errors over {study['seeds']} seeds.", "", header,
              "|" + "---|" * (1 + 2 * len(names))]
     for row in study["scores"]:
-        cells = [_cell(row[n], "c") for n in names] + [_cell(row[n], "s") for n in names]
+        cells = [_cell(row[n], "f1") for n in names] + [_cell(row[n], "silhouette") for n in names]
         lines.append(f"| {row['gamma']:g} | " + " | ".join(cells) + " |")
     lines += ["", "| γ (m²) | median sdtw(x, x) | median D | D / DTW cost - 1 | "
               "ρ with DTW cost | ρ with lockstep sum |", "|---|---|---|---|---|---|"]
@@ -325,18 +326,18 @@ def format_gamma_study(study: dict) -> str:
               "", "| factor | " + " | ".join(f"C {n}" for n in names) + " | ms per reward |",
               "|" + "---|" * (2 + len(names))]
     for row in study["downsample"]:
-        cells = [_cell(row[n], "c") for n in names]
+        cells = [_cell(row[n], "f1") for n in names]
         lines.append(f"| {row['downsample']} | " + " | ".join(cells)
                      + f" | {row[names[0]]['ms']:.1f} |")
     metres, millimetres = study["units"]["metres"], study["units"]["millimetres"]
-    lines += ["", f"Units: metres with γ = {DEFAULT_GAMMA:g} m²: C {metres['c']:.6f}, "
-              f"S {metres['s']:.6f}; millimetres with γ = {DEFAULT_GAMMA * 1e6:g} mm²: "
-              f"C {millimetres['c']:.6f}, S {millimetres['s']:.6f}."]
+    lines += ["", f"Units: metres with γ = {DEFAULT_GAMMA:g} m²: C {metres['f1']:.6f}, "
+              f"S {metres['silhouette']:.6f}; millimetres with γ = {DEFAULT_GAMMA * 1e6:g} mm²: "
+              f"C {millimetres['f1']:.6f}, S {millimetres['silhouette']:.6f}."]
     original = study["original"]
     if original["seeds"]:
         lines += ["", f"Original recipe (tslearn k-means γ = 0.5, hard-DTW silhouette), "
                   f"{original['seeds']} seeds: "
-                  + "; ".join(f"{n}: C {_cell(original[n], 'c')}, S {_cell(original[n], 's')}"
+                  + "; ".join(f"{n}: C {_cell(original[n], 'f1')}, S {_cell(original[n], 'silhouette')}"
                               for n in names)
                   + f"; {original[names[0]]['ms']:.0f} ms per reward."]
     return "\n".join(lines)

@@ -30,8 +30,8 @@ def test_null_case_draws_both_halves_from_one_group():
 
 
 def test_format_scoring_bench_shows_the_recipes_and_the_verdict():
-    entry = {"recipe": "r", "median_ms": 50.0, "median_cpu_ms": 48.0, "c": 1.0, "s": 0.5,
-             "r": 1.05, "degenerate": None}
+    entry = {"recipe": "r", "median_ms": 50.0, "median_cpu_ms": 48.0, "f1": 1.0,
+             "silhouette": 0.5, "reward": 1.05, "degenerate": None}
     result = {"n_fit": 20, "n_eval": 20, "n_frames": 198, "repeats": 1, "seed": 0,
               "ours": entry, "original": {**entry, "median_ms": 1500.0, "median_cpu_ms": 1440.0},
               "original_ours": {**entry, "median_ms": 700.0, "median_cpu_ms": 690.0},
@@ -50,8 +50,8 @@ def test_gamma_study_in_millimetres_equals_the_study_in_metres():
     study = run_gamma_study(seeds=range(2), gammas=(1e-3, 0.5), variants={"amplitude": {}},
                             downsamples=(1, 2), original_seeds=())
     metres, millimetres = study["units"]["metres"], study["units"]["millimetres"]
-    assert millimetres["c"] == pytest.approx(metres["c"], abs=1e-9)
-    assert millimetres["s"] == pytest.approx(metres["s"], abs=1e-9)
+    assert millimetres["f1"] == pytest.approx(metres["f1"], abs=1e-9)
+    assert millimetres["silhouette"] == pytest.approx(metres["silhouette"], abs=1e-9)
     assert [row["gamma"] for row in study["scores"]] == [1e-3, 0.5]
     regime = study["regime"]
     assert regime[0]["rho_dtw"] > regime[1]["rho_dtw"]  # small γ behaves like hard DTW
@@ -66,8 +66,9 @@ def test_scoring_bench_runs_both_recipes_on_the_same_data():
     assert result["n_fit"] == result["n_eval"] == 20 and result["n_frames"] == 198
     for name in ("ours", "original", "original_ours"):
         assert result[name]["degenerate"] is None
-        assert 0.0 <= result[name]["c"] <= 1.0 and result[name]["median_ms"] > 0.0
-    for key in ("c", "s", "r"):  # one recipe, two sets of kernels: the same scores
+        assert 0.0 <= result[name]["f1"] <= 1.0 and result[name]["median_ms"] > 0.0
+        assert not {"c", "s", "r"} & result[name].keys()  # the scores by their names
+    for key in ("f1", "silhouette", "reward"):  # one recipe, two sets of kernels: the same scores
         assert result["original_ours"][key] == pytest.approx(result["original"][key], abs=1e-12)
     assert result["kernel_speedup"] == pytest.approx(
         result["original"]["median_cpu_ms"] / result["original_ours"]["median_cpu_ms"])
