@@ -7,6 +7,9 @@ The public entry points:
 - :mod:`cc_drake.scoring`: soft-DTW divergence, clustering and the reward.
 - :mod:`cc_drake.scenarios`: scenarios (YAML), sampling and causal DAGs.
 - :mod:`cc_drake.planners`: CEM and PPO.
+- :func:`cc_drake.scene.add_cube_scene`: the scene in one's own Drake diagram.
+- :mod:`cc_drake.rl`: the gymnasium environment, registered as
+  ``cc_drake/CausalCuriosity-v0`` when imported.
 """
 
 from cc_drake.factors import FACTOR_NAMES, FACTOR_RANGES, Factors

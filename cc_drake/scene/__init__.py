@@ -1,8 +1,9 @@
 """The Drake scene: one diagram per factor variation (SPEC §3–§5).
 
-- :class:`CubeScene` / :func:`add_cube_scene`: one variation's plant, scene graph,
-  torque law and spinning friction as a composable ``Diagram`` with named ports,
-  for any Drake project (:mod:`cc_drake.scene.diagram`).
+- :func:`add_cube_scene` / :class:`CubeScene`: one variation's plant, scene graph,
+  torque law and spinning friction added to any Drake project's ``DiagramBuilder``,
+  with named ports; the built diagram's default Context is the variation
+  (:mod:`cc_drake.scene.diagram`).
 - :class:`Variation`: a ``CubeScene`` with its plan source, loggers and Simulator,
   reset and run plan after plan (:mod:`cc_drake.scene.variation`).
 - :class:`SceneConfig`: how a variation is simulated (:mod:`cc_drake.scene.config`).
