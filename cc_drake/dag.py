@@ -1,4 +1,4 @@
-"""Causal DAGs of scenarios and of the system, with pydot (SPEC §9).
+"""Causal DAGs of scenarios and of the system, with pydot (docs/design.md#dags).
 
 A scenario's DAG has one node per factor the scenario varies, the arrows of
 its causal model between factors (RQ5: G -> L, G -> S), and an arrow from every

@@ -1,4 +1,4 @@
-"""The episode and the plan, as numbers: one Drake-free home (SPEC §5).
+"""The episode and the plan, as numbers: one Drake-free home (docs/design.md#episode).
 
 A plan has ``HORIZON = 6`` knots of ``ACTION_DIM = 9`` actions in [-1, 1]
 (3 fingers x [upper, middle, lower]); knot k is held for ``FRAMES_PER_KNOT = 33``
@@ -62,7 +62,7 @@ def validate_plan(plan, *, name: str = "plan") -> np.ndarray:
 
 
 def plan_to_joint_targets(plan: np.ndarray) -> np.ndarray:
-    """Maps actions in [-1, 1] to joint targets in rad (SPEC §5).
+    """Maps actions in [-1, 1] to joint targets in rad (docs/design.md#episode).
 
     Args:
         plan: (..., 9) actions.

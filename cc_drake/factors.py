@@ -1,4 +1,4 @@
-"""The five causal factors of the cube scene (SPEC §4).
+"""The five causal factors of the cube scene (docs/design.md#factors).
 
 A :class:`Factors` value is one intervention ``do(h = h')``: the physical
 parameters of one copy of the scene. It is validated on construction, so an
@@ -28,7 +28,7 @@ FACTOR_RANGES: dict[str, tuple[float, float]] = {
     "spinning_friction": (0.001, 1.0),
     "gravity": (-11.5, -1.0),
 }
-"""The full range ``(low, high)`` of each factor (SPEC §4), low < high."""
+"""The full range ``(low, high)`` of each factor (docs/design.md#factors), low < high."""
 
 FACTOR_UNITS: dict[str, str] = {
     "mass": "kg",
@@ -57,7 +57,7 @@ _PHYSICAL_LIMITS: dict[str, tuple[float, float]] = {
 
 @dataclasses.dataclass(frozen=True)
 class Factors:
-    """The causal factors of one cube (SPEC §4), SI units.
+    """The causal factors of one cube (docs/design.md#factors), SI units.
 
     Attributes:
         mass: cube mass in kg, > 0.

@@ -331,7 +331,7 @@ def simulate(plan, factor_sets, *, backend: str = "serial", workers: int | None 
     diagram once.
 
     Args:
-        plan: (6, 9) actions in [-1, 1] (SPEC §5).
+        plan: (6, 9) actions in [-1, 1] (docs/design.md#episode).
         factor_sets: a list of ``cc_drake.Factors`` (or one).
         backend, workers, config: as for :class:`RolloutEngine`.
     Returns:

@@ -1,4 +1,4 @@
-"""Causal DAGs of scenarios and of the system (SPEC §9), and ``cc-drake dag``."""
+"""Causal DAGs of scenarios and of the system (docs/design.md#dags), and ``cc-drake dag``."""
 
 import re
 import shutil

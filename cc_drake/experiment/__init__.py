@@ -1,4 +1,4 @@
-"""Experiments: the paper's research questions RQ1-RQ5 run end to end (SPEC §6, §7, §10).
+"""Experiments: the paper's research questions RQ1-RQ5 run end to end (docs/design.md#scoring, #planners, #interfaces).
 
 - :class:`ExperimentConfig` (typed YAML), :func:`profile_config`, :func:`resolve_config`,
   :func:`load_config`: what to run.

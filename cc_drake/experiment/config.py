@@ -1,4 +1,4 @@
-"""The settings of one experiment run, its profiles and its seeds (SPEC §6, §7, §10).
+"""The settings of one experiment run, its profiles and its seeds (docs/design.md#scoring, #planners, #interfaces).
 
 An :class:`ExperimentConfig` is plain data, made of the library's own config types: what
 to run (research question, factor, levels, chains, planner, seeds), the scene

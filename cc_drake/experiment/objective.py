@@ -3,7 +3,7 @@
 For a batch of P plans the rollout engine simulates every plan on the fit and the
 evaluation objects together (one parallel ``engine.run`` call, fit objects first); each
 plan's episodes are split with ``RolloutResult.subset`` and scored by the
-:class:`cc_drake.scoring.Scorer` (SPEC §6): q_M fitted on the fit trajectories, the
+:class:`cc_drake.scoring.Scorer` (docs/design.md#scoring): q_M fitted on the fit trajectories, the
 evaluation trajectories assigned, R = C + k·S. A failed episode (an all-NaN trajectory)
 makes the scorer return its worst result, never an exception.
 

@@ -1,4 +1,4 @@
-"""The results folder (SPEC §10): versions, per-seed rows, the summary and ``table.md``.
+"""The results folder (docs/design.md#interfaces): versions, per-seed rows, the summary and ``table.md``.
 
 ::
 

@@ -1,4 +1,4 @@
-"""The cross-entropy method (CEM) over open-loop plans (SPEC §7).
+"""The cross-entropy method (CEM) over open-loop plans (docs/design.md#planners).
 
 A plan is a (horizon, action_dim) array in [-1, 1], (6, 9) by default. Each iteration
 samples ``n_plans`` plans, scores them with an objective (a batch of plans -> rewards),

@@ -23,7 +23,7 @@ def _check(condition: bool, field: str, value: Any, requirement: str) -> None:
 
 @dataclasses.dataclass
 class CEMConfig:
-    """Settings of one CEM search; the defaults are the paper's (SPEC §7).
+    """Settings of one CEM search; the defaults are the paper's (docs/design.md#planners).
 
     n_plans: plans sampled per iteration (P).
     n_iterations: iterations of :meth:`CEM.run`.
@@ -33,7 +33,7 @@ class CEMConfig:
     init_std: gaussian only, initial std of every entry (mean starts at 0).
     min_std: gaussian only, floor of the std after each refit, so the search never
         collapses; in [0, init_std].
-    horizon, action_dim: plan shape, (6, 9) for the TriFinger (SPEC §5).
+    horizon, action_dim: plan shape, (6, 9) for the TriFinger (docs/design.md#episode).
     seed: seed of the planner's own ``np.random.default_rng``.
     """
 

@@ -11,7 +11,7 @@ importing torch, and it reads and writes with Drake's typed YAML::
 (this module has no ``from __future__ import annotations``: Drake's typed YAML reads the
 field types, and can not resolve them from strings.)
 
-:data:`PPO_PRESETS`: ``"paper"``, the paper's exact settings (SPEC §7), and
+:data:`PPO_PRESETS`: ``"paper"``, the paper's exact settings (docs/design.md#planners), and
 ``"default"``, the configuration that learns at our budget (docs/ppo.md says what
 each change buys, measured). ``PPOConfig()`` is the ``"default"`` preset.
 """
@@ -27,7 +27,7 @@ from cc_drake.checks import is_int, is_number
 __all__ = ["OBSERVATIONS", "PPO_PRESETS", "REPORTS", "PPOConfig", "ppo_preset"]
 
 HORIZON = 6
-"""Knots per episode (SPEC §5); not imported from cc_drake.episode, to keep this plain."""
+"""Knots per episode (docs/design.md#episode); not imported from cc_drake.episode, to keep this plain."""
 OBSERVATIONS = ("batch", "knot")
 """What the policy sees (:class:`cc_drake.rl.CausalCuriosityEnv`): the batch's cube
 statistics and the knot (36 numbers), or the knot only (7: an open-loop policy)."""

@@ -1,7 +1,7 @@
 """Reinforcement learning on Causal Curiosity: a gymnasium environment over a batch.
 
 - :class:`CausalCuriosityEnv`: one step = one knot, the same 9-D action for every object
-  of the batch, the shared reward R at the 6th knot (SPEC §7). Imports gymnasium, not torch.
+  of the batch, the shared reward R at the 6th knot (docs/design.md#planners). Imports gymnasium, not torch.
 - :class:`ScorerReward`: the default reward, the scorer's R on (fit, evaluation) parts.
 - :func:`cube_features`, :func:`batch_observation`, :func:`knot_observation`: the
   observations ("batch" and "knot"), for reuse.

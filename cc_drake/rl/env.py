@@ -1,4 +1,4 @@
-"""A gymnasium environment over a batch of parameter-varied scenes (SPEC §5–§7).
+"""A gymnasium environment over a batch of parameter-varied scenes (docs/design.md#episode to #planners).
 
 One episode runs one plan, knot by knot, on every object of the batch (one
 Drake diagram per object, held by a :class:`cc_drake.rollout.RolloutEngine`):
@@ -170,7 +170,7 @@ class CausalCuriosityEnv(gym.Env):
 
     **Action** ``Box(-1, 1, (9,), float32)``: the knot's normalised joint targets,
     actuator order (finger_0 [upper, middle, lower], finger_120, finger_240),
-    q* = low + (a + 1)/2·(high − low) (SPEC §5); applied to every object for 33
+    q* = low + (a + 1)/2·(high − low) (docs/design.md#episode); applied to every object for 33
     frames. Actions are clipped to [−1, 1].
 
     **Observation** ``Box(-10, 10, (36,), float32)`` ("batch"; "knot": ``(7,)``, indices

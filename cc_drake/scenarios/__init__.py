@@ -1,4 +1,4 @@
-"""Scenarios: which objects an experiment uses and the group of each (SPEC §8).
+"""Scenarios: which objects an experiment uses and the group of each (docs/design.md#scenarios).
 
 A scenario is data (:class:`Scenario`, YAML through Drake's typed YAML), built
 for the paper's families by name (:func:`get_scenario`, :func:`scenarios_for`)

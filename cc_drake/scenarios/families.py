@@ -1,4 +1,4 @@
-"""The paper's scenario families RQ1–RQ5 (SPEC §8) and a lookup by name.
+"""The paper's scenario families RQ1–RQ5 (docs/design.md#scenarios) and a lookup by name.
 
 Built-in names (stable; used by the experiment runner and the CLI):
 
@@ -24,7 +24,7 @@ What each research question runs (:func:`scenarios_for`, in this order):
 - rq5: C1..C6.
 
 Orientation: every family is built over a factor's range *as the paper writes
-it*, from ``a`` to ``b``: [a, b] = the full range of SPEC §4, except gravity,
+it*, from ``a`` to ``b``: [a, b] = the full range of docs/design.md#factors, except gravity,
 which the paper writes from -1.0 (weak) to -11.5 (strong). So gravity's group 0
 is [-1.0, -4.5] (stored as the range [-4.5, -1.0]: ranges are always
 ``[low, high]``), and its chain L refines the weak-gravity end, matching the

@@ -1,4 +1,4 @@
-"""Scenario YAML: parse, read, write (SPEC §8).
+"""Scenario YAML: parse, read, write (docs/design.md#scenarios).
 
 Scenarios are read with Drake's ``yaml_load_typed`` against the
 :class:`~cc_drake.scenarios.model.Scenario` schema and written with

@@ -1,4 +1,4 @@
-"""Scenario data: the dataclasses of a scenario, and nothing else (SPEC §8).
+"""Scenario data: the dataclasses of a scenario, and nothing else (docs/design.md#scenarios).
 
 A :class:`Scenario` says which objects an experiment uses: the factor values
 of each object and the group (0 or 1) it belongs to. It is plain data: read
@@ -36,7 +36,7 @@ class Cell:
 
     Attributes:
         ranges: factor name -> ``[low, high]`` in the factor's SI unit, with
-            low <= high, inside the factor's full range (SPEC §4). A factor
+            low <= high, inside the factor's full range (docs/design.md#factors). A factor
             the cell does not name stays at its default.
         weight: relative probability (> 0) that an object of the group is
             drawn from this cell.
@@ -103,7 +103,7 @@ class CausalVariable:
 
 @dataclasses.dataclass
 class CausalModel:
-    """A discrete additive-noise model (SPEC §8, RQ5), e.g. M1: G -> L.
+    """A discrete additive-noise model (docs/design.md#scenarios, RQ5), e.g. M1: G -> L.
 
     Attributes:
         name: a short name ("M1").
@@ -116,7 +116,7 @@ class CausalModel:
 
 @dataclasses.dataclass
 class ObjectCounts:
-    """How many objects of group 0 and group 1 each set holds (SPEC §6).
+    """How many objects of group 0 and group 1 each set holds (docs/design.md#scoring).
 
     Attributes:
         fit: ``[n0, n1]`` objects the clustering is fitted on.
@@ -131,7 +131,7 @@ class ObjectCounts:
 
 @dataclasses.dataclass
 class Scenario:
-    """Which objects an experiment uses and the group of each (SPEC §8).
+    """Which objects an experiment uses and the group of each (docs/design.md#scenarios).
 
     Attributes:
         name: a stable name, e.g. "rq1/mass", "rq5/C2".

@@ -1,4 +1,4 @@
-"""Draw the fit, evaluation and test objects of a scenario (SPEC §6, §8).
+"""Draw the fit, evaluation and test objects of a scenario (docs/design.md#scoring, #scenarios).
 
 Seeding: one ``numpy.random.SeedSequence(seed)`` is spawned into one child per
 set (fit, eval, test) and each of those into three: one per group and one for
@@ -64,7 +64,7 @@ class LabelledObjects:
 
 @dataclasses.dataclass(frozen=True)
 class ObjectSets:
-    """The three object sets of one experiment seed (SPEC §6).
+    """The three object sets of one experiment seed (docs/design.md#scoring).
 
     Attributes:
         fit: objects the clustering is fitted on (labels used only to name clusters).

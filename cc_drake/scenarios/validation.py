@@ -55,7 +55,7 @@ def validate_scenario(scenario: Scenario) -> None:
 
     Checked: a non-empty name; exactly two groups, each non-empty; known
     factors; ranges ``[low, high]`` with low <= high inside the factor's full
-    range (SPEC §4); positive finite weights; a well-formed causal model and
+    range (docs/design.md#factors); positive finite weights; a well-formed causal model and
     ``when`` conditions; a secondary factor the groups do not name; no object
     that could belong to both groups; seed >= 0; object counts >= 1.
     """

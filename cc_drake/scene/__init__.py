@@ -1,4 +1,4 @@
-"""The Drake scene: one diagram per factor variation (SPEC §3–§5).
+"""The Drake scene: one diagram per factor variation (docs/design.md#scene to #episode).
 
 - :func:`add_cube_scene` / :class:`CubeScene`: one variation's plant, scene graph,
   torque law and spinning friction added to any Drake project's ``DiagramBuilder``,

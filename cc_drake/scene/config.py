@@ -38,7 +38,7 @@ class SceneConfig:
     Attributes:
         plant: Drake's own plant settings; ``time_step`` must divide the 4 ms frame.
             The torque law runs once per 4 ms frame, as in the original (``hold_torque``).
-        spinning_friction: add the spinning-friction system (SPEC §4). Off, the
+        spinning_friction: add the spinning-friction system (docs/design.md#factors). Off, the
             ``spinning_friction`` factor has no effect.
         spinning_model: ``"table"`` (the table's spin resistance from the cube's net
             contact force, C++: :mod:`cc_drake.systems.table_spinning_friction`) or

@@ -1,6 +1,6 @@
 """Soft-DTW barycentres: the objective Σ_n w_n sdtw(Z, X_n) and its gradient in Z.
 
-The original system's clustering (tslearn's soft-DTW k-means, SPEC §6) spends about half
+The original system's clustering (tslearn's soft-DTW k-means, docs/design.md#scoring) spends about half
 its time in tslearn's barycentre step: scipy's L-BFGS-B on this objective, for 5
 iterations per cluster and k-means step. :func:`soft_dtw_barycenter` runs the same
 optimisation (same start, same scipy call, same tolerance and iteration limit) on

@@ -1,4 +1,4 @@
-"""The reward of one plan: R = C + k·S from fit and evaluation trajectories (SPEC §6).
+"""The reward of one plan: R = C + k·S from fit and evaluation trajectories (docs/design.md#scoring).
 
 1. Fit q_M (two clusters, no labels) on the fit trajectories (N, T, d); map clusters
    to groups by the assignment that agrees best with the fit labels.

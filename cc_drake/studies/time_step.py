@@ -1,4 +1,4 @@
-"""The time-step study: which physics step to use by default (issue 2, SPEC §5).
+"""The time-step study: which physics step to use by default (issue 2, docs/design.md#episode).
 
 For candidate steps that divide the 4 ms frame, against a 0.5 ms reference:
 

@@ -1,4 +1,4 @@
-"""The open-loop plan source: a (6, 9) plan in [-1, 1] -> joint targets (SPEC §5).
+"""The open-loop plan source: a (6, 9) plan in [-1, 1] -> joint targets (docs/design.md#episode).
 
 A plan has ``HORIZON = 6`` knots of 9 actions (3 fingers x [upper, middle,
 lower]). Knot k is held (zero-order hold) for ``FRAMES_PER_KNOT = 33`` frames

@@ -1,4 +1,4 @@
-"""Spinning (torsional) friction of the cube, which Drake does not model (SPEC §4).
+"""Spinning (torsional) friction of the cube, which Drake does not model (docs/design.md#factors).
 
 Bullet's ``spinningFriction`` resists the relative spin of two bodies about
 their contact normal. Here, at every contact on the cube (hydroelastic

@@ -1,4 +1,4 @@
-"""The original's joint torque law, from Drake's own C++ primitives (SPEC §3).
+"""The original's joint torque law, from Drake's own C++ primitives (docs/design.md#scene).
 
 CausalWorld computes, at every 4 ms step, from the joint state at the start of it::
 

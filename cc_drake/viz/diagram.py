@@ -1,4 +1,4 @@
-"""The Graphviz picture of one variation's Drake diagram (SPEC §9, ``cc-drake diagram``).
+"""The Graphviz picture of one variation's Drake diagram (docs/design.md#dags, ``cc-drake diagram``).
 
 Drake draws a diagram itself (``System.GetGraphvizString``): one node per
 system, headed by its class and its name (``plan_source``, ``plant``,

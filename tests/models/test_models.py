@@ -1,4 +1,4 @@
-"""The SDF models load (with the package and with a plain Parser) and match SPEC §3."""
+"""The SDF models load (with the package and with a plain Parser) and match docs/design.md#scene."""
 
 import numpy as np
 import pytest
@@ -15,7 +15,7 @@ from cc_drake.models import (
 )
 from cc_drake.systems.plan_source import START_POSITIONS
 
-# SPEC §3: fingertip centres at q = [0, pi/4, -pi/4] per finger.
+# docs/design.md#scene: fingertip centres at q = [0, pi/4, -pi/4] per finger.
 EXPECTED_TIPS = {
     "finger_0": (-0.0595, 0.1586, 0.0559),
     "finger_120": (0.1671, -0.0278, 0.0559),

@@ -1,4 +1,4 @@
-"""Sampling the fit, evaluation and test objects of a scenario (SPEC §6, §8)."""
+"""Sampling the fit, evaluation and test objects of a scenario (docs/design.md#scoring, #scenarios)."""
 
 import numpy as np
 import pytest

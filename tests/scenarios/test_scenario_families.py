@@ -1,4 +1,4 @@
-"""The generated families equal the paper's tables (SPEC §8).
+"""The generated families equal the paper's tables (docs/design.md#scenarios).
 
 The expected ranges are read from the paper's tables as data
 (:func:`cc_drake.experiment.paper.paper_results`, Tables 2-4 and 9), written as

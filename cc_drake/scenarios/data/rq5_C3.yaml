@@ -1,4 +1,4 @@
-# RQ5 (SPEC §8; the paper's causal-models table and its missing figures). Indices are 1-based,
+# RQ5 (docs/design.md#scenarios; the paper's causal-models table and its missing figures). Indices are 1-based,
 # as the paper's G1, L2. Ranges are [low, high]: gravity G1 = [-4.5, -1.0] is the paper's [-1.0, -4.5].
 name: rq5/C3
 description: "M2 (G -> L, G -> S): index(L) = index(G) + N3, index(S) = index(G) + N4, N3, N4 uniform in {0, 1}, N3, N4, G independent. Cluster by gravity: G1 vs G2."
