@@ -19,7 +19,8 @@ port                    what                                                   s
 ``cube_state``          (13,) [quaternion wxyz, p_WC (m), w_WC (rad/s),        plant
                         v_WC (m/s)] (:mod:`cc_drake.episode` names the slices)
 ``robot_state``         [q (9, rad); v (9, rad/s)]                             plant
-``joint_torques``       the motors' torques (9, N·m)                           torque_law
+``joint_torques``       the motors' torques (9, N·m), as the plant gets them   torque_hold
+                        (``torque_law`` at a 4 ms step: no hold needed)
 ``contact_results``     the plant's contact results                            plant
 ``query_object``        the SceneGraph's query object, for a visualizer        scene_graph
 ======================  =====================================================  =========
@@ -38,7 +39,8 @@ with the scene's ``Parser`` (``parser.plant()``, ``parser.scene_graph()``,
 ``parser.builder()``; ``package://cc_drake`` registered) after the scene's models are
 loaded. The fingers' collision geometries come twice (a copy that touches only the
 cube and one that touches only the stage, :mod:`cc_drake.scene.friction`); a model
-added this way meets the stage copies only, so each finger link touches it once.
+added this way meets a link's stage copy where ``SceneConfig.finger_stage`` made one
+and its cube copy otherwise, so each finger link touches it once.
 
 :class:`CubeScene` is a Python object beside the systems, not a ``Diagram`` subclass:
 on drake 1.51.1 a subclass built with ``BuildInto`` is never freed, nor is the diagram
