@@ -8,7 +8,11 @@ typed YAML (``yaml_load_typed``) reads :class:`SceneConfig`'s field types from t
 import dataclasses
 
 import numpy as np
-from pydrake.multibody.plant import MultibodyPlantConfig
+from pydrake.multibody.plant import (
+    ApplyMultibodyPlantConfig,
+    MultibodyPlant,
+    MultibodyPlantConfig,
+)
 
 from cc_drake.episode import FRAME_PERIOD
 
@@ -34,7 +38,7 @@ class SceneConfig:
     Attributes:
         plant: Drake's own plant settings; ``time_step`` must divide the 4 ms frame.
             The torque law runs once per 4 ms frame, as in the original (``hold_torque``).
-        spinning_friction: add the spinning-friction system (SPEC §4). Off, the
+        spinning_friction: add the spinning-friction system (docs/design.md#factors). Off, the
             ``spinning_friction`` factor has no effect.
         spinning_model: ``"table"`` (the table's spin resistance from the cube's net
             contact force, C++: :mod:`cc_drake.systems.table_spinning_friction`) or
@@ -72,6 +76,15 @@ class SceneConfig:
     def __post_init__(self) -> None:
         self.validate()
 
+    def __setattr__(self, name: str, value) -> None:
+        # Every field is checked as it is set: by the constructor, by a caller and by
+        # Drake's typed YAML, which builds the default and then sets the loaded fields
+        # (a nested ``plant`` is merged into a copy, then set as a whole).
+        check = _CHECKS.get(name)
+        if check is not None:
+            check(value)
+        super().__setattr__(name, value)
+
     def __reduce__(self):
         # Drake's MultibodyPlantConfig does not pickle; its typed YAML does (process
         # workers and Ray tasks receive the config this way).
@@ -80,38 +93,74 @@ class SceneConfig:
         return (_scene_config_from_yaml, (yaml_dump_typed(self),))
 
     def validate(self) -> None:
-        """ValueError naming the first invalid setting (run again after a typed-YAML
-        load, which sets the fields after construction)."""
-        if self.spinning_model not in SPINNING_MODELS:
-            raise ValueError(f"SceneConfig: spinning_model = {self.spinning_model!r} is unknown; "
-                             f"choose one of {list(SPINNING_MODELS)}")
-        if self.link_drag not in LINK_DRAG_MODELS:
-            raise ValueError(f"SceneConfig: link_drag = {self.link_drag!r} is unknown; "
-                             f"choose one of {list(LINK_DRAG_MODELS)}")
-        if self.cube_contact not in CUBE_CONTACT_MODELS:
-            raise ValueError(f"SceneConfig: cube_contact = {self.cube_contact!r} is unknown; "
-                             f"choose one of {list(CUBE_CONTACT_MODELS)}")
-        if self.finger_stage not in FINGER_STAGE_MODELS:
-            raise ValueError(f"SceneConfig: finger_stage = {self.finger_stage!r} is unknown; "
-                             f"choose one of {list(FINGER_STAGE_MODELS)}")
-        if not (self.cube_stiffness > 0 and np.isfinite(self.cube_stiffness)):
-            raise ValueError(f"SceneConfig: cube_stiffness = {self.cube_stiffness!r} must be "
-                             "a finite number > 0 (N/m)")
-        step = self.plant.time_step
-        if not (step > 0 and np.isfinite(step)):
-            raise ValueError(f"SceneConfig: plant.time_step = {step!r} must be > 0")
-        ratio = FRAME_PERIOD / step
-        if abs(ratio - round(ratio)) > 1e-9:
-            raise ValueError(
-                f"SceneConfig: plant.time_step = {step!r} must divide the "
-                f"{FRAME_PERIOD * 1e3:g} ms frame (e.g. 0.004, 0.002, 0.001)"
-            )
+        """ValueError naming the first invalid setting. Fields are checked as they are
+        set; run this again after changing ``plant``'s own fields in place
+        (``config.plant.time_step = ...``): the scene runs it before building."""
+        for name, check in _CHECKS.items():
+            check(getattr(self, name))
+
+
+def _CheckPlant(plant) -> None:
+    if not isinstance(plant, MultibodyPlantConfig):
+        raise ValueError(f"SceneConfig: plant must be a MultibodyPlantConfig, "
+                         f"not {type(plant).__name__}")
+    step = plant.time_step
+    if not (isinstance(step, int | float) and step > 0 and np.isfinite(step)):
+        raise ValueError(f"SceneConfig: plant.time_step = {step!r} must be > 0")
+    ratio = FRAME_PERIOD / step
+    if abs(ratio - round(ratio)) > 1e-9:
+        raise ValueError(
+            f"SceneConfig: plant.time_step = {step!r} must divide the "
+            f"{FRAME_PERIOD * 1e3:g} ms frame (e.g. 0.004, 0.002, 0.001)"
+        )
+    # Drake's own check of the other settings (contact model, approximation, ...):
+    # applied to a throwaway plant (~0.03 ms), its message names the setting.
+    try:
+        ApplyMultibodyPlantConfig(plant, MultibodyPlant(step))
+    except RuntimeError as error:
+        first_line = str(error).strip().splitlines()[0]
+        raise ValueError(f"SceneConfig: plant: {first_line}") from None
+
+
+def _Choice(name: str, choices: tuple[str, ...]):
+    def check(value) -> None:
+        if value not in choices:
+            raise ValueError(f"SceneConfig: {name} = {value!r} is unknown; "
+                             f"choose one of {list(choices)}")
+    return check
+
+
+def _PositiveNumber(name: str, unit: str):
+    def check(value) -> None:
+        if not (isinstance(value, int | float) and not isinstance(value, bool)
+                and np.isfinite(value) and value > 0):
+            raise ValueError(f"SceneConfig: {name} = {value!r} must be a finite number > 0 "
+                             f"({unit})")
+    return check
+
+
+def _Bool(name: str):
+    def check(value) -> None:
+        if not isinstance(value, bool | np.bool_):
+            raise ValueError(f"SceneConfig: {name} = {value!r} must be true or false")
+    return check
+
+
+_CHECKS = {
+    "plant": _CheckPlant,
+    "spinning_friction": _Bool("spinning_friction"),
+    "spinning_model": _Choice("spinning_model", SPINNING_MODELS),
+    "link_drag": _Choice("link_drag", LINK_DRAG_MODELS),
+    "cube_contact": _Choice("cube_contact", CUBE_CONTACT_MODELS),
+    "cube_stiffness": _PositiveNumber("cube_stiffness", "N/m"),
+    "hold_torque": _Bool("hold_torque"),
+    "finger_stage": _Choice("finger_stage", FINGER_STAGE_MODELS),
+}
+"""Field name -> its check (ValueError naming the field)."""
 
 
 def _scene_config_from_yaml(text: str) -> SceneConfig:
     """The inverse of ``SceneConfig.__reduce__``."""
     from pydrake.common.yaml import yaml_load_typed
 
-    config = yaml_load_typed(schema=SceneConfig, data=text)
-    config.validate()
-    return config
+    return yaml_load_typed(schema=SceneConfig, data=text)

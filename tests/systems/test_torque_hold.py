@@ -26,7 +26,7 @@ def _free_joint_angles(step: float, hold: bool) -> np.ndarray:
 
 def test_the_hold_is_added_only_below_the_4_ms_step():
     def names(step, hold=True):
-        return {s.get_name() for s in Variation(Factors(), _config(step, hold)).scene.diagram.GetSystems()}
+        return {s.get_name() for s in Variation(Factors(), _config(step, hold)).diagram.GetSystems()}
 
     assert "torque_hold" not in names(0.004)
     assert "torque_hold" in names(0.002)
