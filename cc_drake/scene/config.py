@@ -25,7 +25,7 @@ FINGER_STAGE_MODELS = ("hulls", "lower", "none")
 def default_plant_config() -> MultibodyPlantConfig:
     """The plant settings chosen by the time-step study (docs/time_step_study.md)."""
     return MultibodyPlantConfig(
-        time_step=FRAME_PERIOD / 2,
+        time_step=FRAME_PERIOD,
         contact_model="hydroelastic_with_fallback",
         discrete_contact_approximation="lagged",
     )
@@ -53,6 +53,9 @@ class SceneConfig:
             point contact of the box) or ``"spheres"`` (point contacts of small spheres
             at the corners and face centres: a cube lying flat rests on its face centre
             alone, as Bullet's does). The fingers touch the box by point contact in all.
+        cube_stiffness: the point-contact stiffness (N/m) of the cube's ``"spheres"`` on
+            the stage: soft, as Bullet's contact of the original is (the original's cube
+            sinks ~3.5 mm into the table under a pushing finger; docs/fidelity.md).
         hold_torque: hold the torque law's output for the original's 4 ms control step
             when the plant step is finer (:mod:`cc_drake.systems.torque_hold`); off, the
             law is evaluated at every plant step. At a 4 ms step both are the same.
@@ -65,7 +68,8 @@ class SceneConfig:
     spinning_friction: bool = True
     spinning_model: str = "table"
     link_drag: str = "joint"
-    cube_contact: str = "hydroelastic"
+    cube_contact: str = "spheres"
+    cube_stiffness: float = 1500.0
     hold_torque: bool = True
     finger_stage: str = "hulls"
 
@@ -126,6 +130,13 @@ def _Choice(name: str, choices: tuple[str, ...]):
     return check
 
 
+def _CheckCubeStiffness(value) -> None:
+    if not (isinstance(value, int | float) and not isinstance(value, bool) and value > 0
+            and np.isfinite(value)):
+        raise ValueError(f"SceneConfig: cube_stiffness = {value!r} must be a finite number "
+                         "> 0 (N/m)")
+
+
 def _Bool(name: str):
     def check(value) -> None:
         if not isinstance(value, bool | np.bool_):
@@ -139,6 +150,7 @@ _CHECKS = {
     "spinning_model": _Choice("spinning_model", SPINNING_MODELS),
     "link_drag": _Choice("link_drag", LINK_DRAG_MODELS),
     "cube_contact": _Choice("cube_contact", CUBE_CONTACT_MODELS),
+    "cube_stiffness": _CheckCubeStiffness,
     "hold_torque": _Bool("hold_torque"),
     "finger_stage": _Choice("finger_stage", FINGER_STAGE_MODELS),
 }
