@@ -21,20 +21,18 @@ SYSTEMS = {
     "plant": "MultibodyPlant",
     "scene_graph": "SceneGraph",
     "torque_law": "Diagram",
-    "torque_hold": "cc_drake.systems.torque_hold.TorqueHold",
     "spinning_friction": "Diagram",
     "cube_logger": "VectorLogSink",
     "robot_logger": "VectorLogSink",
 }
-"""A variation's systems (depth 1): the scene's plant, scene graph and systems sit in
-the variation's own builder."""
+"""A variation's systems (depth 1) at the default 4 ms step (no torque hold): the
+scene's plant, scene graph and systems sit in the variation's own builder."""
 
 WIRES = {
     ("plan_source", "y0", "torque_law", "joint_targets"),
     ("plant", "cube_state", "cube_logger", "data"),
     ("plant", "trifinger_state", "robot_logger", "data"),
-    ("torque_law", "torque", "torque_hold", "torque"),
-    ("torque_hold", "held_torque", "plant", "trifinger_actuation"),
+    ("torque_law", "torque", "plant", "trifinger_actuation"),
     ("plant", "trifinger_state", "torque_law", "robot_state"),
     ("plant", "cube_state", "spinning_friction", "cube_state"),
     ("plant", "cube_generalized_contact_forces", "spinning_friction", "contact_force"),
