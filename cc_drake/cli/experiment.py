@@ -87,7 +87,8 @@ def add_options(parser: argparse.ArgumentParser) -> None:
 def add_execution_options(parser: argparse.ArgumentParser, *, quiet_help: str) -> None:
     """--backend, --workers, --quiet: how the rollout engine runs (also for estimate)."""
     parser.add_argument("--backend", default="threads",
-                        help="rollout backend: threads (default), processes, serial or ray")
+                        help="rollout backend: threads (default), processes, serial or ray "
+                        "(Ray actors, one CPU each, on a local Ray started for the run)")
     parser.add_argument("--workers", type=int, default=None,
                         help="rollout workers (default 2; 1 for serial)")
     parser.add_argument("--quiet", action="store_true", help=quiet_help)
@@ -156,8 +157,6 @@ def script_main(rq: str, argv: list[str] | None = None) -> int:
     add_options(parser)
     args = parser.parse_args(argv)
     args.rq, args.command = rq, "experiment"
-    try:
-        return run(args)
-    except (ValueError, FileNotFoundError, PermissionError) as error:
-        print(f"{rq}.py: error: {error}", file=sys.stderr)
-        return 2
+    from cc_drake.cli import run_command
+
+    return run_command(f"{rq}.py", lambda: run(args))

@@ -14,7 +14,7 @@ so a cluster needs no shared file system: a task gets the files of its seed fold
 copy of that folder on its node, and after every iteration sends the files that changed
 (a :class:`FolderMirror`) to a queue actor on the driver's node; the driver writes them
 with :func:`~cc_drake.experiment.files.write_bytes_atomic`, ``checkpoint.json`` after
-the files it refers to and ``test_scores.json`` last. A task whose worker or node dies is
+the files it refers to and ``manifest.json`` last. A task whose worker or node dies is
 resubmitted from the files the driver holds, so it loses at most the iteration in flight;
 after :data:`MAX_DEATHS_IN_A_ROW` deaths with no iteration between, the run stops with an
 error naming the cell and seed.
@@ -40,9 +40,9 @@ __all__ = ["EXECUTORS", "MAX_DEATHS_IN_A_ROW", "FolderMirror", "LocalExecutor", 
 EXECUTORS = ("local", "ray")
 MAX_DEATHS_IN_A_ROW = 3
 """Deaths of one cell's task, with no finished iteration between, before the run stops."""
-_LAST = ("checkpoint.json", "iterations.csv", "test_scores.json")
+_LAST = ("checkpoint.json", "iterations.csv", "test_scores.json", "manifest.json")
 """Written after the other files of a change, in this order (each refers to the ones
-before it; test_scores.json marks the seed done)."""
+before it; manifest.json, listing them all, marks the seed done)."""
 
 RunItem = Callable[..., dict]
 

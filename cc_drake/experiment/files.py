@@ -2,7 +2,9 @@
 
 Every result file is written to a temporary file in the same folder and moved into
 place with ``os.replace``, so a killed run leaves either the old or the new file, never
-half of one.
+half of one. A write that fails (disk full, a file-size limit, a read-only disk: any
+``OSError``) removes its temporary file and raises :class:`WriteError`, an ``OSError``
+naming the file and the cause.
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ from typing import Any
 import numpy as np
 
 __all__ = [
+    "WriteError",
     "read_json",
     "write_bytes_atomic",
     "write_csv_atomic",
@@ -27,8 +30,20 @@ __all__ = [
 ]
 
 
+class WriteError(OSError):
+    """A file could not be written: ``filename`` is the file, ``strerror`` the cause.
+
+    >>> str(WriteError(27, "File too large", "out/best_plan.npy"))
+    'could not write out/best_plan.npy: File too large (errno 27)'
+    """
+
+    def __str__(self) -> str:
+        return f"could not write {self.filename}: {self.strerror} (errno {self.errno})"
+
+
 def write_bytes_atomic(path: Path, data: bytes) -> Path:
-    """Write ``data`` to ``path`` through a temporary file and ``os.replace``."""
+    """Write ``data`` to ``path`` through a temporary file and ``os.replace``
+    (:class:`WriteError` if that fails; the old file, if any, is then left as it was)."""
     path = Path(path)
     temporary = path.with_name(f".{path.name}.{os.getpid()}.tmp")
     try:
@@ -37,9 +52,13 @@ def write_bytes_atomic(path: Path, data: bytes) -> Path:
             stream.flush()
             os.fsync(stream.fileno())
         os.replace(temporary, path)
+    except OSError as error:
+        raise WriteError(error.errno, error.strerror or str(error), str(path)) from None
     finally:
-        if temporary.exists():
-            temporary.unlink()
+        try:
+            temporary.unlink(missing_ok=True)
+        except OSError:
+            pass  # a folder that became unreadable: the WriteError says enough
     return path
 
 

@@ -15,8 +15,15 @@ For each cell and seed (:class:`WorkItem`):
 
 Everything is validated before anything is simulated: the config, the backend and
 worker count, the planner, the output folder (created, then a probe file written), a
-folder holding another config, and every existing checkpoint. A finished seed (its
-``test_scores.json`` exists) is skipped; an unfinished one resumes from its checkpoint.
+folder holding another config, and every existing checkpoint. One run at a time writes
+into a folder (:class:`~cc_drake.experiment.lock.FolderLock`: a second one is refused
+naming the first). A seed is finished when its ``manifest.json`` (written last, every
+file with its size and SHA-256: :mod:`cc_drake.experiment.manifest`) holds; it is then
+skipped. A damaged finished seed (a file missing, truncated or rewritten) is recomputed:
+from its checkpoint when that is intact (the same result: the search is not rerun),
+else from the start; a finished seed without a manifest (written before manifests, or
+killed just before it) is read file by file and then adopted, or recomputed. An
+unfinished seed resumes from its checkpoint.
 
 ``reuse``: other results folders of the same config, apart from the selection (rq,
 factor, levels, chains, seed, seeds) and the unused planner's section. A cell x seed this run needs that one of them has
@@ -47,10 +54,19 @@ from cc_drake.experiment.adapters import make_planner
 from cc_drake.experiment.checkpoint import CheckpointStore
 from cc_drake.experiment.config import ExperimentConfig, derived_seeds, run_differences
 from cc_drake.experiment.files import (
+    WriteError,
     read_json,
     write_json_atomic,
     write_npy_atomic,
     write_text_atomic,
+)
+from cc_drake.experiment.lock import FolderLock
+from cc_drake.experiment.manifest import (
+    MANIFEST_NAME,
+    Damage,
+    check_manifest,
+    remove_manifest,
+    write_manifest,
 )
 from cc_drake.experiment.paper import cell_metadata
 from cc_drake.experiment.protocol import IterationRow, Planner
@@ -63,7 +79,7 @@ from cc_drake.experiment.results import (
 
 __all__ = ["ExperimentReport", "WorkItem", "run_experiment", "work_items"]
 
-BACKENDS = ("serial", "threads", "processes")
+BACKENDS = ("serial", "threads", "processes", "ray")
 SELECTION_KEYS = ("rq", "factor", "levels", "chains", "seed", "seeds")
 TEST_SCORE_KEYS = ("rq", "cell", "factor", "planner", "seed", "f1", "silhouette", "reward",
                    "best_search_reward", "seconds")
@@ -131,37 +147,60 @@ def run_experiment(
         workers = runner.cpus_per_cell
     workers = _check_execution(backend, workers)
     planner = make_planner(config)
-    out = _prepare_folder(Path(out), config)
-    items = work_items(config, out)
-    for item in items:
-        _check_existing(item, planner)
-    copies = _reusable(items, out, config, reuse)
-    with runner:
-        write_text_atomic(out / "config.yaml", config.to_yaml())
-        _write_versions(out)
-        for item, source in copies:
-            _copy_seed_folder(source, item.directory)
-            if not quiet:
-                print(f"{item.cell} seed {item.seed}: copied from {source}", file=sys.stderr)
-        rows = {index: _finished_row(item) for index, item in enumerate(items)}
-        for index, row in rows.items():
-            if row is not None and not quiet:
-                print(f"{items[index].cell} seed {items[index].seed}: already done (F1 "
-                      f"{row['f1']:.2f}, S {row['silhouette']:.3f})", file=sys.stderr)
-        todo = [index for index, row in rows.items() if row is None]
-        if reuse_only:
-            if todo and not quiet:
-                print(f"--reuse-only: {len(todo)} of {len(items)} cells x seeds are not "
-                      "finished in any folder and were not run", file=sys.stderr)
-            todo = []
-        run_item = functools.partial(_run_item, config=config, planner=planner,
-                                     backend=backend, workers=workers)
-        done = _finished_rows(rows)
-        table = write_results(out, done, rq=config.rq) if done else ""
-        for position, row in runner.map([items[index] for index in todo], run_item):
-            rows[todo[position]] = row
-            table = write_results(out, _finished_rows(rows), rq=config.rq)
+    out = _make_folder(Path(out))
+    with FolderLock(out):
+        _check_saved_config(out, config)
+        items = work_items(config, out)
+        audits = [_audit(item, planner, config) for item in items]
+        copies = _reusable(items, audits, out, config, reuse)
+        with runner:
+            write_text_atomic(out / "config.yaml", config.to_yaml())
+            _write_versions(out)
+            rows = _settle(items, audits, copies, quiet=quiet)
+            todo = [index for index, row in rows.items() if row is None]
+            if reuse_only:
+                if todo and not quiet:
+                    print(f"--reuse-only: {len(todo)} of {len(items)} cells x seeds are not "
+                          "finished in any folder and were not run", file=sys.stderr)
+                todo = []
+            run_item = functools.partial(_run_item, config=config, planner=planner,
+                                         backend=backend, workers=workers)
+            done = _finished_rows(rows)
+            table = write_results(out, done, rq=config.rq) if done else ""
+            for position, row in runner.map([items[index] for index in todo], run_item):
+                rows[todo[position]] = row
+                table = write_results(out, _finished_rows(rows), rq=config.rq)
     return ExperimentReport(out=out, rows=_finished_rows(rows), table=table)
+
+
+def _settle(items: list[WorkItem], audits: list[_Audit], copies, *, quiet: bool):
+    """Act on the audits (adopt, clear what is damaged) and the copies; the results row
+    of every finished item, None for the others."""
+    say = (lambda text: None) if quiet else (lambda text: print(text, file=sys.stderr))
+    for item, audit in zip(items, audits, strict=True):
+        name = f"{item.cell} seed {item.seed}"
+        if audit.state == "adopt":
+            write_manifest(item.directory)
+            say(f"{name}: finished before manifests were written; its files check out, "
+                f"{MANIFEST_NAME} written")
+        elif audit.state == "redo":
+            _clear_damaged(item, audit)
+            how = "from its checkpoint" if audit.keep_checkpoint else "from the start"
+            say(f"{name}: damaged ({'; '.join(map(str, audit.damages))}): recomputing it {how}")
+    for item, source in copies:
+        _copy_seed_folder(source, item.directory)
+        say(f"{item.cell} seed {item.seed}: copied from {source}")
+    rows = {index: _finished_row(item) if audit.state in ("finished", "adopt") else None
+            for index, (item, audit) in enumerate(zip(items, audits, strict=True))}
+    copied = {item.directory for item, _ in copies}
+    for index, item in enumerate(items):
+        if item.directory in copied:
+            rows[index] = _finished_row(item)
+        elif rows[index] is not None:
+            row = rows[index]
+            say(f"{item.cell} seed {item.seed}: already done (F1 {row['f1']:.2f}, "
+                f"S {row['silhouette']:.3f})")
+    return rows
 
 
 def _finished_rows(rows: dict[int, dict[str, Any] | None]) -> list[dict[str, Any]]:
@@ -184,16 +223,20 @@ def _check_execution(backend: str, workers: int | None) -> int:
     if backend not in BACKENDS:
         raise ValueError(f"backend {backend!r} is unknown; choose one of {', '.join(BACKENDS)}")
     if workers is None:
-        return 1 if backend == "serial" else 2
+        workers = 1 if backend == "serial" else 2
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
         raise ValueError(f"workers {workers!r} is invalid: must be an integer >= 1")
     if backend == "serial" and workers != 1:
         raise ValueError(f"workers {workers} is invalid for the serial backend: must be 1")
+    if backend == "ray":
+        from cc_drake.distributed.actors import check_ray_capacity
+
+        check_ray_capacity(workers)  # starts a local Ray unless one runs
     return workers
 
 
-def _prepare_folder(out: Path, config: ExperimentConfig) -> Path:
-    """Create ``out``, prove it writable, refuse a folder of another config."""
+def _make_folder(out: Path) -> Path:
+    """Create ``out`` and prove it writable (PermissionError naming it); its resolved path."""
     try:
         out.mkdir(parents=True, exist_ok=True)
         probe = out / f".write_probe.{os.getpid()}"
@@ -201,6 +244,11 @@ def _prepare_folder(out: Path, config: ExperimentConfig) -> Path:
         probe.unlink()
     except OSError as error:
         raise PermissionError(f"output folder {out} is not writable: {error}") from None
+    return out.resolve()
+
+
+def _check_saved_config(out: Path, config: ExperimentConfig) -> None:
+    """Refuse a folder holding another config, or one that is not a results folder."""
     saved = out / "config.yaml"
     if saved.exists():
         differences = run_differences(_saved_config(saved), config.to_dict())
@@ -212,7 +260,6 @@ def _prepare_folder(out: Path, config: ExperimentConfig) -> Path:
     elif (out / "cells").exists():
         raise ValueError(f"{out} has a cells/ folder but no config.yaml: not a results "
                          "folder of this program; choose another --out")
-    return out.resolve()
 
 
 def _saved_config(saved: Path) -> dict[str, Any]:
@@ -226,11 +273,12 @@ def _saved_config(saved: Path) -> dict[str, Any]:
     return old
 
 
-def _reusable(items: list[WorkItem], out: Path, config: ExperimentConfig,
+def _reusable(items: list[WorkItem], audits: list[_Audit], out: Path,
+              config: ExperimentConfig,
               folders: Sequence[str | os.PathLike]) -> list[tuple[WorkItem, Path]]:
     """(item, finished seed folder to copy) for each unfinished item that one of
     ``folders`` has finished, the first folder that has it; every folder and every seed
-    folder it gives checked first (ValueError naming it)."""
+    folder it gives checked first (ValueError naming it, a damaged file included)."""
     checked = []
     for folder in map(Path, folders):
         saved = folder / "config.yaml"
@@ -247,8 +295,8 @@ def _reusable(items: list[WorkItem], out: Path, config: ExperimentConfig,
                 f"({'; '.join(differences)}); only {', '.join(SELECTION_KEYS)} may differ")
         checked.append(folder)
     copies = []
-    for item in items:
-        if (item.directory / "test_scores.json").exists():
+    for item, audit in zip(items, audits, strict=True):
+        if audit.state in ("finished", "adopt"):
             continue
         relative = item.directory.relative_to(out)
         for folder in checked:
@@ -257,6 +305,12 @@ def _reusable(items: list[WorkItem], out: Path, config: ExperimentConfig,
                 continue
             donor = dataclasses.replace(item, directory=source)
             _finished_row(donor)  # corrupt or another cell/seed: ValueError
+            damages = check_manifest(source)
+            if damages is None:
+                damages = _legacy_problems(donor, config)
+            if damages:
+                raise ValueError(f"reuse folder {folder}: {relative} is damaged "
+                                 f"({'; '.join(map(str, damages))}); it cannot be reused")
             scores = read_json(source / "test_scores.json", what="test scores")
             seeds = {k: scores.get(k) for k in ("objects_seed", "planner_seed")}
             if seeds != {"objects_seed": item.objects_seed, "planner_seed": item.planner_seed}:
@@ -269,22 +323,134 @@ def _reusable(items: list[WorkItem], out: Path, config: ExperimentConfig,
 
 def _copy_seed_folder(source: Path, target: Path) -> None:
     """Copy a finished seed folder over ``target`` (an unfinished one is replaced);
-    through a temporary folder, so that a killed copy leaves no half seed folder."""
+    through a temporary folder, so that a killed copy leaves no half seed folder; its
+    manifest written (again) last."""
     target.parent.mkdir(parents=True, exist_ok=True)
     staging = target.parent / f".{target.name}.reuse.tmp"
     if staging.exists():
         shutil.rmtree(staging)
-    shutil.copytree(source, staging)
+    try:
+        shutil.copytree(source, staging)
+    except OSError as error:
+        shutil.rmtree(staging, ignore_errors=True)
+        filename = getattr(error, "filename", None) or staging
+        raise WriteError(getattr(error, "errno", None) or 0,
+                         getattr(error, "strerror", None) or str(error), str(filename)) from None
+    write_manifest(staging)
     if target.exists():
         shutil.rmtree(target)
     staging.rename(target)
 
 
-def _check_existing(item: WorkItem, planner: Planner) -> None:
-    """ValueError naming the file for a corrupt test_scores.json or checkpoint."""
-    if (item.directory / "test_scores.json").exists():
+@dataclass(frozen=True)
+class _Audit:
+    """What a seed folder holds: "finished" (its manifest holds), "adopt" (finished
+    without a manifest, every file checked), "redo" (damaged: ``damages``; recomputed
+    from its intact checkpoint if ``keep_checkpoint``, else from the start) or "todo"."""
+
+    state: str
+    damages: tuple = ()
+    keep_checkpoint: bool = False
+
+
+RECOMPUTABLE = ("scenario.yaml", "iterations.csv", "best_plan.npy", "test_trajectories.npy",
+                "test_labels.npy", "test_factors.npy", "test_scores.json", "policy.zip",
+                "ppo_summary.json", MANIFEST_NAME)
+"""The files of a finished seed that a resume from its finished checkpoint rewrites."""
+
+
+def _audit(item: WorkItem, planner: Planner, config: ExperimentConfig) -> _Audit:
+    """Check a seed folder, read only (ValueError naming a corrupt checkpoint of an
+    unfinished seed)."""
+    damages = check_manifest(item.directory)
+    if damages == []:
         _finished_row(item)
+        return _Audit("finished")
+    if damages is None:
+        if not (item.directory / "test_scores.json").exists():
+            _check_existing(item, planner)
+            return _Audit("todo")
+        damages = _legacy_problems(item, config, planner)
+        if not damages:
+            return _Audit("adopt")
+    keep = (all(d.name in RECOMPUTABLE for d in damages)
+            and not _checkpoint_problems(item, planner, complete=True))
+    return _Audit("redo", damages=tuple(damages), keep_checkpoint=keep)
+
+
+def _clear_damaged(item: WorkItem, audit: _Audit) -> None:
+    """Make a damaged seed unfinished: manifest and test scores first, then what the
+    resume rewrites (everything, without a usable checkpoint)."""
+    remove_manifest(item.directory)
+    (item.directory / "test_scores.json").unlink(missing_ok=True)
+    if not audit.keep_checkpoint:
+        shutil.rmtree(item.directory)
         return
+    for name in RECOMPUTABLE:
+        (item.directory / name).unlink(missing_ok=True)
+
+
+def _checkpoint_problems(item: WorkItem, planner: Planner | None, *,
+                         complete: bool) -> list[Damage]:
+    """What is wrong with a seed's checkpoint ([] if usable; ``complete``: it must hold
+    every iteration)."""
+    if planner is None:
+        return []
+    store = CheckpointStore(item.directory, identity=item.identity(planner.name))
+    try:
+        state = store.load()
+        if state is None:
+            return [Damage("checkpoint.json", "missing")]
+        planner.check_state(state, seed=item.planner_seed)
+    except ValueError as error:
+        return [Damage("checkpoint.json", str(error))]
+    if complete and len(store.rows) != planner.n_iterations:
+        return [Damage("checkpoint.json", f"{len(store.rows)} iterations of "
+                                          f"{planner.n_iterations}")]
+    return []
+
+
+def _legacy_problems(item: WorkItem, config: ExperimentConfig,
+                     planner: Planner | None = None) -> list[Damage]:
+    """The damage of a finished seed without a manifest, found by reading every file:
+    test scores, best plan and test arrays (shapes), checkpoint and iterations.csv."""
+    problems = []
+    try:
+        _finished_row(item)
+    except ValueError as error:
+        problems.append(Damage("test_scores.json", str(error)))
+    n_test = sum(config.objects.test)
+    shapes = {"best_plan.npy": lambda a: a.shape == (6, 9),
+              "test_trajectories.npy": lambda a: a.ndim == 3 and len(a) == n_test,
+              "test_labels.npy": lambda a: a.shape == (n_test,),
+              "test_factors.npy": lambda a: a.ndim == 2 and len(a) == n_test}
+    for name, fits in shapes.items():
+        try:
+            array = np.load(item.directory / name, allow_pickle=False)
+        except FileNotFoundError:
+            problems.append(Damage(name, "missing"))
+            continue
+        except (OSError, ValueError, EOFError) as error:
+            problems.append(Damage(name, f"unreadable ({error})"))
+            continue
+        if not fits(array):
+            problems.append(Damage(name, f"shape {array.shape} does not fit the run"))
+    problems += _checkpoint_problems(item, planner, complete=True)
+    csv_path = item.directory / "iterations.csv"
+    if planner is not None and not problems:
+        try:
+            lines = csv_path.read_text(encoding="utf-8").splitlines()
+        except (OSError, UnicodeDecodeError) as error:
+            lines = None
+            problems.append(Damage("iterations.csv", f"unreadable ({error})"))
+        if lines is not None and len(lines) != planner.n_iterations + 1:
+            problems.append(Damage("iterations.csv", f"{len(lines) - 1} rows of "
+                                                     f"{planner.n_iterations}"))
+    return problems
+
+
+def _check_existing(item: WorkItem, planner: Planner) -> None:
+    """ValueError naming the file for a corrupt checkpoint of an unfinished seed."""
     store = CheckpointStore(item.directory, identity=item.identity(planner.name))
     state = store.load()
     if state is not None:
@@ -423,6 +589,7 @@ def _test(item: WorkItem, *, config, planner, sets, scorer, best_plan, fit_rollo
         "test_failures": [f for f in test_rollout.failures if f is not None],
     }
     write_json_atomic(item.directory / "test_scores.json", scores)
+    write_manifest(item.directory)
     return _row(scores)
 
 

@@ -179,7 +179,6 @@ def test_an_unwritable_output_folder_is_a_clear_error(tmp_path, no_simulation, c
         ("checkpoint.json", "{not json", "checkpoint {path} is corrupt"),
         ("checkpoint.json", '{"format": "cc-drake-experiment-checkpoint/1"}',
          "checkpoint {path} is unusable"),
-        ("test_scores.json", "[1, 2", "test scores {path} is corrupt"),
     ],
 )
 def test_a_corrupt_file_is_a_clear_error_naming_it(
@@ -188,8 +187,8 @@ def test_a_corrupt_file_is_a_clear_error_naming_it(
     out = tmp_path / "copy"
     shutil.copytree(tiny_run, out)
     seed_dir = out.joinpath(*SEED_DIR)
-    if name == "checkpoint.json":
-        os.remove(seed_dir / "test_scores.json")  # unfinished: it would resume from it
+    for finished in ("manifest.json", "test_scores.json"):
+        os.remove(seed_dir / finished)  # unfinished: it would resume from the checkpoint
     (seed_dir / name).write_text(content)
     assert main([*TINY, "--out", str(out)]) == 2
     error = capsys.readouterr().err
@@ -200,6 +199,7 @@ def test_a_corrupt_cem_state_is_a_clear_error(tiny_run, tmp_path, no_simulation,
     out = tmp_path / "copy"
     shutil.copytree(tiny_run, out)
     seed_dir = out.joinpath(*SEED_DIR)
+    os.remove(seed_dir / "manifest.json")
     os.remove(seed_dir / "test_scores.json")
     checkpoint = json.loads((seed_dir / "checkpoint.json").read_text())
     checkpoint["state"]["cem"]["distribution"]["mean"] = [[0.0]]
@@ -300,7 +300,8 @@ def test_reuse_joins_seeds_run_in_separate_folders(tiny_run, tmp_path, monkeypat
     assert yaml.safe_load((both / "config.yaml").read_text())["seeds"] == 2
 
 
-@pytest.mark.parametrize("case", ["other config", "not a results folder", "other seeds"])
+@pytest.mark.parametrize("case", ["other config", "not a results folder", "other seeds",
+                                  "damaged"])
 def test_a_folder_that_cannot_be_reused_is_refused_before_any_work(
         case, tiny_run, tmp_path, no_simulation, capsys):
     options, donor = [], tmp_path / "donor"
@@ -309,8 +310,13 @@ def test_a_folder_that_cannot_be_reused_is_refused_before_any_work(
     elif case == "not a results folder":
         donor.mkdir()
         message = "has no config.yaml"
+    elif case == "damaged":
+        shutil.copytree(tiny_run, donor)
+        donor.joinpath(*SEED_DIR, "test_labels.npy").unlink()
+        message = "cells/rq1_mass/seed_0 is damaged (test_labels.npy: missing)"
     else:
         shutil.copytree(tiny_run, donor)
+        donor.joinpath(*SEED_DIR, "manifest.json").unlink()  # as a folder of before manifests
         path = donor.joinpath(*SEED_DIR, "test_scores.json")
         scores = json.loads(path.read_text())
         path.write_text(json.dumps({**scores, "objects_seed": scores["objects_seed"] + 1}))
