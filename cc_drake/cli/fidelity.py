@@ -1,8 +1,19 @@
-"""``cc-drake fidelity``: does our scene push the cube the way the original's does?"""
+"""``cc-drake fidelity``: does our scene push the cube the way the original's does?
+
+Everything is checked before any simulation (the recording, the indices, the config's
+every value, Drake's enums included); one run at a time writes into ``--out``
+(:class:`~cc_drake.experiment.lock.FolderLock`), and its ``manifest.json`` is written
+last (``cc-drake verify`` checks it). A target that could not be computed (a NaN, e.g.
+a rank correlation over fewer than two plans or constant displacements) is named on
+stderr and the exit code is 1.
+"""
 
 from __future__ import annotations
 
 import argparse
+import math
+import sys
+import zipfile
 from pathlib import Path
 
 
@@ -27,7 +38,8 @@ def add_parser(subparsers) -> None:
         "speed ratio, the fraction of plans moving the cube > 1 cm (both), the median max "
         "displacement (both), the rank correlation of per-plan max displacement, and, across "
         "sets, the rank correlation of the per-plan separation (e.g. light versus heavy). "
-        "Writes fidelity.json, fidelity.md, ours.npz and plots/ into --out.",
+        "Writes fidelity.json, fidelity.md, ours.npz, plots/ (unless --plot-plans 0) and "
+        "manifest.json into --out. Exit 1 if a target is undefined (NaN).",
     )
     parser.add_argument("--recording", type=Path, default=None,
                         help="an .npz recording (default: the shipped recording of the "
@@ -51,14 +63,14 @@ def add_parser(subparsers) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from cc_drake.fidelity import format_fidelity, load_recording, run_fidelity
+    from cc_drake.experiment.lock import FolderLock
+    from cc_drake.fidelity import format_fidelity, run_fidelity
 
     if args.workers < 1:
         raise ValueError(f"--workers must be >= 1, got {args.workers}")
-    recording = load_recording(args.recording)  # every problem named before any simulation
-    sets, plans = _Indices(args.sets, "sets"), _Indices(args.plans, "plans")
-    if sets is not None or plans is not None:
-        recording = recording.select(sets=sets, plans=plans)
+    if args.plot_plans < 0:
+        raise ValueError(f"--plot-plans must be >= 0, got {args.plot_plans}")
+    recording = _Recording(args)  # every problem named before any simulation
     config = None
     if args.config_file is not None:
         from cc_drake.experiment.config import load_config
@@ -70,8 +82,41 @@ def run(args: argparse.Namespace) -> int:
         config = config if config is not None else SceneConfig()
         config.link_drag = args.link_drag
     workers = 1 if args.backend == "serial" else args.workers
-    report = run_fidelity(recording=recording, out=args.out, config=config,
-                          backend=args.backend, workers=workers, plot_plans=args.plot_plans)
+    try:
+        args.out.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise PermissionError(f"output folder {args.out} is not writable: {error}") from None
+    with FolderLock(args.out):
+        report = run_fidelity(recording=recording, out=args.out, config=config,
+                              backend=args.backend, workers=workers,
+                              plot_plans=args.plot_plans)
     print(format_fidelity(report.figures), end="")
-    print(f"Written to {args.out}/ (fidelity.json, fidelity.md, ours.npz, plots/)")
+    written = ["fidelity.json", "fidelity.md", "ours.npz"]
+    if any((args.out / "plots").glob("*")) and args.plot_plans > 0:
+        written.append("plots/")
+    print(f"Written to {args.out}/ ({', '.join(written + ['manifest.json'])})")
+    undefined = [name for name, target in report.figures["targets"].items()
+                 if not math.isfinite(target["worst"])]
+    if undefined:
+        print(f"cc-drake fidelity: target(s) {', '.join(undefined)} undefined (NaN): a rank "
+              "correlation needs at least two plans whose displacements differ; run more "
+              "plans (--plans)", file=sys.stderr)
+        return 1
     return 0
+
+
+def _Recording(args: argparse.Namespace):
+    """The recording to run (with --sets / --plans applied); ValueError naming the file
+    for one that is not an .npz archive."""
+    from cc_drake.fidelity import load_recording
+
+    if args.recording is not None and args.recording.is_file() \
+            and not zipfile.is_zipfile(args.recording):
+        raise ValueError(f"recording {args.recording}: not an .npz recording (not a zip "
+                         "archive: e.g. a text file); give an .npz written by "
+                         "`cc-drake fidelity` (ours.npz) or a recording of the original")
+    recording = load_recording(args.recording)
+    sets, plans = _Indices(args.sets, "sets"), _Indices(args.plans, "plans")
+    if sets is not None or plans is not None:
+        recording = recording.select(sets=sets, plans=plans)
+    return recording

@@ -14,7 +14,14 @@ For each node, breadth first (a child needs nothing from its parent but its inte
 3. the best plan re-run on the fit and eval objects and on ``references`` new objects
    per half (the scenario's test set; they sharpen the boundary q_M learns): the node's
    references, q_M fitted on them (:class:`~cc_drake.estimation.node.NodeClassifier`);
-4. the node's files, ``node.json`` last (the node is finished when it exists).
+4. the node's files, ``node.json``, then ``manifest.json`` over them all (the node is
+   finished while its manifest holds: :mod:`cc_drake.experiment.manifest`).
+
+One build at a time writes into a folder (:class:`~cc_drake.experiment.lock.FolderLock`).
+On a rerun every finished node is checked against its manifest: a damaged node is
+rebuilt (from its search checkpoint when that is intact, which gives the same node), a
+node finished without a manifest (built before manifests, or killed just before it) is
+loaded and checked and then adopted, or rebuilt.
 
 A build killed at any moment resumes from the last finished CEM iteration of the
 unfinished node and ends with the files of an uninterrupted build (tested). Episodes
@@ -26,6 +33,7 @@ from __future__ import annotations
 import dataclasses
 import math
 import os
+import shutil
 import sys
 import time
 from collections.abc import Callable
@@ -40,6 +48,8 @@ from cc_drake.estimation.tree import NODE_FILES, PlanTree, read_tree_config, rol
 from cc_drake.experiment import CEMPlanner, CheckpointStore, PlanObjective, SearchProblem
 from cc_drake.experiment.config import config_differences, derived_seeds
 from cc_drake.experiment.files import write_json_atomic, write_npy_atomic, write_text_atomic
+from cc_drake.experiment.lock import FolderLock
+from cc_drake.experiment.manifest import check_manifest, remove_manifest, write_manifest
 from cc_drake.factors import FACTOR_NAMES
 
 __all__ = ["build_tree", "node_episodes", "node_scenario"]
@@ -95,15 +105,24 @@ def build_tree(
     another tree or one that is not writable.
     """
     engines = rollout_engines(workers=2) if engines is None else engines
-    out = _prepare_folder(Path(out), config)
+    out = _make_folder(Path(out))
+    with FolderLock(out):
+        _prepare_folder(out, config)
+        return _build(config, out, engines, quiet=quiet, callback=callback)
+
+
+def _build(config: TreeConfig, out: Path, engines, *, quiet: bool, callback) -> PlanTree:
     ids = node_ids(config.depth)
     planner = CEMPlanner(config.search)
     stores = {n: CheckpointStore(out / "nodes" / n / "search", identity=_identity(config, n))
               for n in ids}
     for store in stores.values():  # a corrupt or foreign checkpoint fails before any work
+        if (store.directory.parent / "node.json").is_file():
+            continue  # a finished node: checked with its manifest below
         state = store.load()
         if state is not None:
             planner.check_state(state, seed=node_seeds(config, store.identity["node"])[1])
+    _settle_nodes(config, out, ids, stores, planner, quiet=quiet)
     done_iterations = sum(len(s.rows) for s in stores.values())
     from tqdm import tqdm
 
@@ -130,6 +149,59 @@ def build_tree(
     tree = PlanTree.load(out)
     _write_build_summary(out, tree)
     return tree
+
+
+NODE_RECOMPUTABLE = (*NODE_FILES, "scenario.yaml", "search/iterations.csv", "manifest.json")
+"""The files of a finished node that a resume from its finished search rewrites."""
+
+
+def _settle_nodes(config, out: Path, ids, stores, planner, *, quiet: bool) -> None:
+    """Check every finished node: intact ones stay, legacy ones are adopted after a
+    full load, damaged ones are cleared for a rebuild (keeping an intact finished
+    search checkpoint)."""
+    from cc_drake.estimation.tree import load_node
+
+    scorer = _scorer(config)
+    for node in ids:
+        folder = out / "nodes" / node
+        if not (folder / "node.json").is_file() and not (folder / "manifest.json").exists():
+            continue
+        damages = check_manifest(folder)
+        if damages == []:
+            continue
+        if damages is None:
+            try:
+                load_node(folder, node, scorer)
+            except (ValueError, KeyError, TypeError, OSError) as error:
+                damages = [f"node.json or its arrays: {error}"]
+            else:
+                write_manifest(folder)
+                if not quiet:
+                    print(f"node {node}: finished before manifests were written; it loads "
+                          "and checks out, manifest.json written", file=sys.stderr)
+                continue
+        names = [getattr(d, "name", None) for d in damages]
+        keep = all(name in NODE_RECOMPUTABLE for name in names)
+        if keep:
+            try:
+                state = stores[node].load()
+                keep = state is not None and len(stores[node].rows) == planner.n_iterations
+                if keep:
+                    planner.check_state(state, seed=node_seeds(config, node)[1])
+            except ValueError:
+                keep = False
+        remove_manifest(folder)
+        (folder / "node.json").unlink(missing_ok=True)
+        if keep:
+            for name in NODE_RECOMPUTABLE:
+                (folder / name).unlink(missing_ok=True)
+        else:
+            shutil.rmtree(folder)
+            stores[node] = CheckpointStore(folder / "search", identity=_identity(config, node))
+        if not quiet:
+            how = "from its search checkpoint" if keep else "from the start"
+            print(f"node {node}: damaged ({'; '.join(map(str, damages))}): rebuilding it "
+                  f"{how}", file=sys.stderr)
 
 
 def _identity(config: TreeConfig, node: str) -> dict:
@@ -190,6 +262,7 @@ def _build_node(config, node, interval, folder, store, planner, engines, on_row)
         "seconds_this_session": time.perf_counter() - start,
     })
     assert all((folder / name).is_file() for name in NODE_FILES)
+    write_manifest(folder)
 
 
 def _scorer(config: TreeConfig):
@@ -198,9 +271,18 @@ def _scorer(config: TreeConfig):
     return Scorer(**dataclasses.asdict(config.scorer))
 
 
-def _prepare_folder(out: Path, config: TreeConfig) -> Path:
-    """Create ``out`` and write its config.yaml (PermissionError if it can not be);
-    refuse a folder holding another tree."""
+def _make_folder(out: Path) -> Path:
+    """Create ``out`` (PermissionError naming it if that fails); its resolved path."""
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise PermissionError(f"output folder {out} is not writable: {error}") from None
+    return out.resolve()
+
+
+def _prepare_folder(out: Path, config: TreeConfig) -> None:
+    """Write ``out``'s config.yaml and versions.json; refuse a folder holding another
+    tree (ValueError; a failed write is a WriteError naming the file)."""
     if (out / "config.yaml").exists():
         old = read_tree_config(out)
         differences = config_differences(old.to_dict(), config.to_dict())
@@ -211,16 +293,11 @@ def _prepare_folder(out: Path, config: TreeConfig) -> Path:
     elif (out / "nodes").exists():
         raise ValueError(f"{out} has a nodes/ folder but no config.yaml: not a tree folder "
                          "of this program; choose another --out")
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-        write_text_atomic(out / "config.yaml", yaml.safe_dump(config.to_dict(), sort_keys=False))
-    except OSError as error:
-        raise PermissionError(f"output folder {out} is not writable: {error}") from None
+    write_text_atomic(out / "config.yaml", yaml.safe_dump(config.to_dict(), sort_keys=False))
     if not (out / "versions.json").exists():
         from cc_drake.experiment.results import software_versions
 
         write_json_atomic(out / "versions.json", software_versions())
-    return out.resolve()
 
 
 def _write_build_summary(out: Path, tree: PlanTree) -> None:

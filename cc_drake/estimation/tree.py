@@ -15,7 +15,8 @@ Folder layout (written by :func:`cc_drake.estimation.build_tree`)::
     DIR/nodes/<id>/plan.npy         (6, 9) the node's plan
     DIR/nodes/<id>/references.npy   (N, 198, 3) its trajectories on the reference objects
     DIR/nodes/<id>/reference_factors.npy (N, 5), reference_labels.npy (N,)
-    DIR/nodes/<id>/node.json        interval, medoids, search scores (written last)
+    DIR/nodes/<id>/node.json        interval, medoids, search scores
+    DIR/nodes/<id>/manifest.json    every file of the node, size and SHA-256 (written last)
 
 q_M is refitted from the references on load (exhaustive k-medoids: deterministic), and
 the medoids found are checked against ``node.json``, so a loaded tree gives exactly the
@@ -37,6 +38,7 @@ import yaml
 from cc_drake.estimation.config import TreeConfig, check_value
 from cc_drake.estimation.node import ROOT, Decision, NodeClassifier, child_id, node_ids, split
 from cc_drake.experiment.files import read_json
+from cc_drake.experiment.manifest import check_manifest
 from cc_drake.factors import FACTOR_NAMES
 
 __all__ = ["NODE_FILES", "Estimate", "PlanTree", "TreeNode", "rollout_engines"]
@@ -185,7 +187,7 @@ class PlanTree:
     @classmethod
     def load(cls, directory: str | os.PathLike) -> PlanTree:
         """Load a finished tree; FileNotFoundError naming every missing file, ValueError
-        for a corrupt one."""
+        for a corrupt one or one that differs from its node's manifest."""
         directory = Path(directory)
         config = read_tree_config(directory)
         missing = [f"nodes/{n}/{name}" for n in node_ids(config.depth) for name in NODE_FILES
@@ -196,6 +198,12 @@ class PlanTree:
             raise FileNotFoundError(
                 f"tree folder {directory} is incomplete: missing {shown}; finish it by "
                 "rerunning the same `cc-drake estimate build` command")
+        damaged = {n: check_manifest(directory / "nodes" / n) for n in node_ids(config.depth)}
+        damaged = {n: d for n, d in damaged.items() if d}
+        if damaged:
+            shown = "; ".join(f"nodes/{n}/{d}" for n, ds in damaged.items() for d in ds)
+            raise ValueError(f"tree folder {directory} is damaged: {shown}; rerun the same "
+                             "`cc-drake estimate build` command to rebuild what is damaged")
         scorer = _make_scorer(config)
         nodes = {n: load_node(directory / "nodes" / n, n, scorer) for n in node_ids(config.depth)}
         return cls(config, nodes, directory=directory)
@@ -217,10 +225,17 @@ def read_tree_config(directory: Path) -> TreeConfig:
                                 "built by `cc-drake estimate build`")
     try:
         data = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (yaml.YAMLError, UnicodeDecodeError) as error:
+        raise ValueError(f"{path} is corrupt: {error}") from None
+    if isinstance(data, dict) and "rq" in data and "factor" in data and "depth" not in data:
+        raise ValueError(f"{directory} is a results folder of `cc-drake experiment` (its "
+                         "config.yaml has rq, cem, scene, ...), not a plan-tree folder; give "
+                         "a folder built by `cc-drake estimate build`")
+    try:
         if not isinstance(data, dict):
             raise ValueError("not a mapping")
         return TreeConfig.from_dict(data)
-    except (yaml.YAMLError, ValueError) as error:
+    except ValueError as error:
         raise ValueError(f"{path} is corrupt: {error}") from None
 
 

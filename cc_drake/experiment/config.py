@@ -61,6 +61,7 @@ __all__ = [
     "PLANNERS",
     "PROFILES",
     "ExperimentConfig",
+    "check_plant_config",
     "derived_seeds",
     "load_config",
     "profile_config",
@@ -136,6 +137,7 @@ class ExperimentConfig:
                 getattr(self, name).validate()
             except ValueError as error:
                 raise ValueError(f"{name}: {error}") from None
+        check_plant_config(self.scene.plant, where="scene.plant")
         for name in ("fit", "eval", "test"):
             counts = getattr(self.objects, name)
             ok = isinstance(counts, list | tuple) and len(counts) == 2
@@ -173,6 +175,55 @@ class ExperimentConfig:
         import yaml
 
         return yaml.safe_load(self.to_yaml())
+
+
+DRAKE_CHOICES = {
+    "contact_model": ("point", "hydroelastic", "hydroelastic_with_fallback"),
+    "discrete_contact_approximation": ("", "tamsi", "sap", "similar", "lagged"),
+    "contact_surface_representation": ("triangle", "polygon"),
+}
+"""The values Drake 1.51 accepts for the plant's string settings (shown in the error)."""
+_POSITIVE = ("penetration_allowance", "stiction_tolerance")
+
+
+def check_plant_config(plant, *, where: str = "plant") -> None:
+    """ValueError naming the first setting of a ``MultibodyPlantConfig`` that Drake would
+    refuse, before anything is built or written.
+
+    Numbers are checked here first (Drake aborts the process on a non-positive
+    ``stiction_tolerance`` or a negative ``sap_near_rigid_threshold``); then an empty
+    plant is built with the config (Drake's own ``AddMultibodyPlant``, a millisecond),
+    which refuses an unknown ``contact_model``, ``discrete_contact_approximation`` or
+    ``contact_surface_representation``.
+
+    >>> from pydrake.multibody.plant import MultibodyPlantConfig
+    >>> check_plant_config(MultibodyPlantConfig(time_step=0.002, contact_model="pint"))
+    Traceback (most recent call last):
+    ...
+    ValueError: plant.contact_model = 'pint' is unknown to Drake; choose one of 'point', 'hydroelastic', 'hydroelastic_with_fallback'
+    """
+    from pydrake.multibody.plant import AddMultibodyPlant
+    from pydrake.systems.framework import DiagramBuilder
+
+    for name in _POSITIVE:
+        value = getattr(plant, name)
+        _require(isinstance(value, int | float) and math.isfinite(value) and value > 0,
+                 f"{where}.{name} = {value!r} is invalid: must be a number > 0")
+    value = plant.sap_near_rigid_threshold
+    _require(isinstance(value, int | float) and math.isfinite(value) and value >= 0,
+             f"{where}.sap_near_rigid_threshold = {value!r} is invalid: must be a number >= 0")
+    value = plant.time_step
+    _require(isinstance(value, int | float) and math.isfinite(value) and value >= 0,
+             f"{where}.time_step = {value!r} is invalid: must be a number >= 0")
+    for name, choices in DRAKE_CHOICES.items():
+        value = getattr(plant, name)
+        _require(value in choices, f"{where}.{name} = {value!r} is unknown to Drake; "
+                 f"choose one of {', '.join(map(repr, choices))}")
+    try:
+        plant_, _ = AddMultibodyPlant(plant, DiagramBuilder())
+        plant_.Finalize()
+    except RuntimeError as error:
+        raise ValueError(f"{where}: Drake refuses it: {error}") from None
 
 
 def profile_config(profile: str, **fields: Any) -> ExperimentConfig:
@@ -263,6 +314,10 @@ def load_config(path: Union[str, os.PathLike],  # noqa: UP007
         text = path.read_text(encoding="utf-8")
     except OSError as error:
         raise ValueError(f"config file {path}: cannot be read ({error.strerror})") from None
+    except UnicodeDecodeError as error:
+        raise ValueError(f"config file {path}: not a text file (byte {error.start} is not "
+                         "UTF-8); give a YAML file such as a results folder's config.yaml"
+                         ) from None
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as error:

@@ -5,7 +5,8 @@ Drake scene and returns our episodes as a recording of the same format;
 :func:`run_fidelity` compares them (:mod:`cc_drake.fidelity.metrics`) and writes a
 results folder: ``fidelity.json`` (every figure and target), ``fidelity.md`` (a
 table per factor set), ``ours.npz`` (our episodes, in the recording's format) and
-``plots/`` (joint traces and cube paths, original beside ours, for a few plans).
+``plots/`` (joint traces and cube paths, original beside ours, for a few plans), then
+``manifest.json`` (every file's size and SHA-256; :mod:`cc_drake.experiment.manifest`).
 """
 
 from __future__ import annotations
@@ -75,7 +76,10 @@ def run_fidelity(*, recording: str | Path | Recording | None = None, out: str | 
         recording = recording.select(sets=sets, plans=plans)
     out = None if out is None else Path(out)
     if out is not None:
+        from cc_drake.experiment.manifest import remove_manifest
+
         out.mkdir(parents=True, exist_ok=True)
+        remove_manifest(out)  # the folder is unfinished until the new manifest is written
     start = time.perf_counter()
     ours, failed = replay_recording(recording, config=config, backend=backend, workers=workers)
     seconds = time.perf_counter() - start
@@ -94,6 +98,9 @@ def run_fidelity(*, recording: str | Path | Recording | None = None, out: str | 
         write_text_atomic(out / "fidelity.md", format_fidelity(figures))
         ours.save(out / "ours.npz")
         write_fidelity_plots(ours, recording, out / "plots", plans_per_set=plot_plans)
+        from cc_drake.experiment.manifest import write_manifest
+
+        write_manifest(out)  # last: every file with its size and SHA-256
     return FidelityReport(ours=ours, figures=figures, out=out)
 
 
@@ -102,6 +109,12 @@ def _SetName(factors: dict) -> str:
 
     changed = [f"{k} {v:g}" for k, v in factors.items() if not np.isclose(v, ORIGINAL_DEFAULTS[k])]
     return ", ".join(changed) or "defaults"
+
+
+def _Met(target: dict) -> str:
+    if target["passed"]:
+        return "yes"
+    return "undefined (NaN)" if not np.isfinite(target["worst"]) else "**no**"
 
 
 def format_fidelity(figures: dict) -> str:
@@ -131,7 +144,7 @@ def format_fidelity(figures: dict) -> str:
     lines += ["", "| target | worst | limit | met |", "|---|---|---|---|"]
     for name, target in figures["targets"].items():
         lines.append(f"| {name} | {target['worst']:.3g} | {target['limit']} | "
-                     f"{'yes' if target['passed'] else '**no**'} |")
+                     f"{_Met(target)} |")
     lines += ["", f"{figures.get('episodes', '?')} episodes, {figures['failed_episodes']} failed, "
               f"{figures.get('seconds', float('nan')):.1f} s."]
     return "\n".join(lines) + "\n"
