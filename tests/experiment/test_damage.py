@@ -20,20 +20,14 @@ from cc_drake.experiment.manifest import check_manifest
 
 TINY = ["experiment", "rq1", "--factor", "mass", "--iterations", "2", "--plans", "2",
         "--objects", "2", "--seeds", "1", "--quiet"]
+
 SEED_DIR = ("cells", "rq1_mass", "seed_0")
 RESULTS = ("f1", "silhouette", "reward", "best_search_reward", "best_iteration")
 BITWISE = ("best_plan.npy", "test_trajectories.npy", "test_labels.npy", "test_factors.npy",
            "checkpoint.json")
 
 
-@pytest.fixture(scope="module")
-def finished(tmp_path_factory):
-    out = tmp_path_factory.mktemp("finished") / "run"
-    assert main([*TINY, "--out", str(out)]) == 0
-    return out
-
-
-def _assert_same_result(seed, reference):
+def assert_same_result(seed, reference):
     assert check_manifest(seed) == []
     for name in BITWISE:
         if name == "checkpoint.json":  # iteration timings aside
@@ -79,7 +73,7 @@ def test_a_damaged_seed_is_recomputed_to_the_same_result(case, finished, tmp_pat
     assert "rq1/mass seed 0: damaged (" in error
     assert f"recomputing it from {'its checkpoint' if source == 'checkpoint' else 'the start'}" \
         in error
-    _assert_same_result(seed, finished.joinpath(*SEED_DIR))
+    assert_same_result(seed, finished.joinpath(*SEED_DIR))
 
 
 def test_a_finished_seed_without_a_manifest_is_checked_and_adopted(finished, tmp_path, capsys,
@@ -118,7 +112,7 @@ def test_a_write_over_the_file_size_limit_is_a_clear_error_and_the_rerun_resumes
     assert not (seed / "manifest.json").exists() and not (seed / "test_scores.json").exists()
     assert not list(seed.glob(".*.tmp"))
     assert _cli(out).returncode == 0
-    _assert_same_result(seed, finished.joinpath(*SEED_DIR))
+    assert_same_result(seed, finished.joinpath(*SEED_DIR))
 
 
 @SLOW
