@@ -1,0 +1,276 @@
+"""Fault injection: an experiment killed again and again must end as if never touched.
+
+:func:`run_fault_injection` runs one command of ``cc-drake experiment`` (e.g. an RQ1
+cell) twice in subprocesses, into two folders:
+
+1. ``reference/``: uninterrupted; its wall time sets the scale of the kill moments.
+2. ``faulted/``: started again and again, each attempt hit by one fault at a random
+   moment (uniform between 0.2 s and the reference's time to its first checkpoint plus
+   1.5 iterations, so that most kills land in a search, some in the start-up, the test
+   or the writing of the results):
+
+   - SIGKILL of the whole command (its process group: the driver and its rollout
+     workers), until ``kills`` attempts have been killed;
+   - SIGKILL of one rollout worker process (``--backend processes``) in
+     ``worker_kills`` of the attempts while the seed is unfinished (between the
+     reference's first checkpoint and the longest delay), the command then left to go
+     on (the engine restarts the worker) until a SIGKILL of the command;
+   - one attempt started under a file-size limit (``RLIMIT_FSIZE``, the ``ulimit -f``
+     of a full disk) once the folder has a checkpoint: it must fail with exit 2 and an
+     error naming the file, without a traceback;
+
+   then resumed without faults to the end.
+
+The two folders must then hold the same results: every seed's best plan and test
+arrays bitwise, its CEM state, its iterations (timings aside), its test scores (timings
+aside), the folder's ``results.json`` rows (timings aside), and every manifest intact
+(:func:`cc_drake.experiment.manifest.verify_folder`). The summary (returned, and
+written by ``experiments/fault_injection.py``) counts the faults injected and survived.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import resource
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["compare_results", "run_fault_injection"]
+
+TIMING_KEYS = ("seconds", "sim_seconds", "score_seconds", "timing", "test_seconds",
+               "build_seconds", "search_seconds")
+BITWISE = ("best_plan.npy", "test_trajectories.npy", "test_labels.npy", "test_factors.npy",
+           "scenario.yaml")
+
+
+def _command(out: Path, args: list[str]) -> list[str]:
+    return [sys.executable, "-m", "cc_drake", "experiment", *args, "--quiet", "--out", str(out)]
+
+
+def _launch(out: Path, args: list[str], *, file_limit: int | None = None) -> subprocess.Popen:
+    def limit() -> None:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (file_limit, file_limit))
+
+    return subprocess.Popen(_command(out, args), stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, text=True, start_new_session=True,
+                            preexec_fn=None if file_limit is None else limit)
+
+
+def _kill(process: subprocess.Popen) -> None:
+    """SIGKILL the command's whole process group (the driver and its workers)."""
+    try:
+        os.killpg(process.pid, signal.SIGKILL)
+    except ProcessLookupError:
+        pass
+
+
+def _workers(pid: int) -> list[int]:
+    """The rollout worker processes (multiprocessing's spawned children) of ``pid``."""
+    found = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            stat = Path(f"/proc/{entry}/stat").read_text()
+            command = Path(f"/proc/{entry}/cmdline").read_bytes()
+        except OSError:
+            continue
+        parent = int(stat.rsplit(")", 1)[1].split()[1])  # the field after the state
+        if parent == pid and b"spawn_main" in command:
+            found.append(int(entry))
+    return sorted(found)
+
+
+def _progress(out: Path) -> dict[str, Any]:
+    """Iterations checkpointed and seeds finished so far in a results folder."""
+    iterations, finished = 0, 0
+    for seed in sorted((out / "cells").glob("*/seed_*")) if (out / "cells").exists() else []:
+        try:
+            iterations += len(json.loads((seed / "checkpoint.json").read_text())["rows"])
+        except (OSError, ValueError, KeyError):
+            pass
+        finished += (seed / "manifest.json").exists()
+    return {"iterations": iterations, "finished_seeds": finished}
+
+
+def _reference(out: Path, args: list[str]) -> dict[str, Any]:
+    """Run the reference; its wall time and the time its first checkpoint appeared."""
+    start = time.monotonic()
+    process = _launch(out, args)
+    first = None
+    while process.poll() is None:
+        if first is None and any((out / "cells").glob("*/seed_*/checkpoint.json")):
+            first = time.monotonic() - start
+        time.sleep(0.05)
+    _, error = process.communicate()
+    if process.returncode != 0:
+        raise RuntimeError(f"the reference run failed (exit {process.returncode}): {error}")
+    seconds = time.monotonic() - start
+    iteration = float(np.median([row["seconds"] for seed in (out / "cells").glob("*/seed_*")
+                                 for row in json.loads((seed / "checkpoint.json")
+                                                       .read_text())["rows"]]))
+    return {"seconds": seconds, "first_checkpoint_seconds": first or seconds,
+            "iteration_seconds": iteration}
+
+
+def _attempt(out: Path, args: list[str], *, fault: str, delay: float,
+             rng: np.random.Generator) -> dict[str, Any]:
+    """One attempt of the faulted run with one fault at ``delay`` seconds."""
+    process = _launch(out, args, file_limit=4096 if fault == "disk_full" else None)
+    record: dict[str, Any] = {"fault": fault, "delay": round(delay, 3)}
+    deadline = time.monotonic() + delay
+    while process.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.01)
+    if fault == "sigkill" and process.poll() is None:
+        _kill(process)
+        record["injected"] = True
+    elif fault == "worker_sigkill" and process.poll() is None:
+        workers = _workers(process.pid)
+        if workers:
+            victim = int(rng.choice(workers))
+            os.kill(victim, signal.SIGKILL)
+            record.update(injected=True, worker_pid=victim)
+        else:
+            record["injected"] = False  # no worker alive at that moment
+        # the run goes on; the next fault is a kill of the driver
+        more = float(rng.uniform(0.5, max(delay, 1.0)))
+        deadline = time.monotonic() + more
+        while process.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.01)
+        if process.poll() is None:
+            _kill(process)
+            record["then_sigkill_after"] = round(more, 3)
+    _, error = process.communicate()
+    record["exit"] = process.returncode
+    record.setdefault("injected", fault == "disk_full")
+    if fault == "disk_full":
+        lines = [line for line in error.splitlines() if line.strip()]
+        record["error"] = lines[-1] if lines else ""
+        record["clear_error"] = (process.returncode == 2 and "File too large" in error
+                                 and "Traceback" not in error)
+    elif process.returncode not in (0, -signal.SIGKILL):
+        record["error"] = error.strip().splitlines()[-1:] or [""]
+    record.update(_progress(out))
+    return record
+
+
+def run_fault_injection(*, out: str | os.PathLike, args: list[str], kills: int = 20,
+                        worker_kills: int = 3, seed: int = 0,
+                        max_attempts: int | None = None) -> dict[str, Any]:
+    """Run the reference and the faulted run of ``cc-drake experiment ARGS`` below
+    ``out`` (module doc); the summary. args: the command's arguments after
+    ``experiment`` (they should include ``--backend processes`` for worker kills)."""
+    out = Path(out)
+    if kills < 1 or worker_kills < 0:
+        raise ValueError(f"kills {kills} must be >= 1 and worker_kills {worker_kills} >= 0")
+    for name in ("reference", "faulted"):
+        if (out / name).exists():
+            raise ValueError(f"{out / name} exists: give a fresh --out")
+    out.mkdir(parents=True, exist_ok=True)
+    rng = np.random.default_rng(seed)
+    start = time.monotonic()
+    reference = _reference(out / "reference", args)
+    longest = reference["first_checkpoint_seconds"] + 1.5 * reference["iteration_seconds"]
+    faults = ["worker_sigkill"] * worker_kills
+    attempts: list[dict[str, Any]] = []
+    max_attempts = 3 * (kills + worker_kills) if max_attempts is None else max_attempts
+    disk_full_done = False
+    while len(attempts) < max_attempts:
+        killed = sum(a["fault"] == "sigkill" and a["exit"] == -signal.SIGKILL for a in attempts)
+        if killed >= kills and not faults and disk_full_done:
+            break
+        progress = _progress(out / "faulted")
+        if not disk_full_done and progress["iterations"] >= 1:
+            fault, disk_full_done = "disk_full", True
+        elif faults and progress["finished_seeds"] == 0 and rng.random() < 0.5:
+            fault = faults.pop()
+        else:
+            fault = "sigkill"
+        # a worker is killed once the engine runs: after the reference's first checkpoint
+        low = reference["first_checkpoint_seconds"] if fault == "worker_sigkill" else 0.2
+        delay = float(rng.uniform(low, longest))
+        attempts.append(_attempt(out / "faulted", args, fault=fault, delay=delay, rng=rng))
+        if fault == "worker_sigkill" and not attempts[-1]["injected"]:
+            faults.append(fault)  # no worker was alive at that moment: try again later
+    final = _launch(out / "faulted", args)
+    _, error = final.communicate()
+    comparison = compare_results(out / "faulted", out / "reference")
+    return _summary(args, reference, attempts, final.returncode, error, comparison,
+                    seconds=time.monotonic() - start)
+
+
+def _summary(args, reference, attempts, final_exit, final_error, comparison, *,
+             seconds: float) -> dict[str, Any]:
+    from cc_drake.experiment.manifest import verify_folder
+
+    sigkills = [a for a in attempts if a["fault"] == "sigkill" and a["exit"] == -signal.SIGKILL]
+    workers = [a for a in attempts if a["fault"] == "worker_sigkill" and a["injected"]]
+    disk = [a for a in attempts if a["fault"] == "disk_full"]
+    unexpected = [a for a in attempts if a["exit"] not in (0, -signal.SIGKILL)
+                  and a["fault"] != "disk_full"]
+    check = verify_folder(comparison["faulted"])
+    return {
+        "command": ["cc-drake", "experiment", *args],
+        "reference_seconds": round(reference["seconds"], 1),
+        "faults_injected": {"driver_sigkill": len(sigkills), "worker_sigkill": len(workers),
+                            "disk_full": len(disk)},
+        "faults_survived": {
+            "driver_sigkill": len(sigkills) if final_exit == 0 else 0,
+            "worker_sigkill": sum(a["exit"] in (0, -signal.SIGKILL) for a in workers),
+            "disk_full": sum(bool(a.get("clear_error")) for a in disk)},
+        "attempts_that_failed_otherwise": unexpected,
+        "final_exit": final_exit,
+        "final_error": final_error.strip().splitlines()[-1:] if final_exit else [],
+        "manifests_intact": check.ok,
+        "results_equal": comparison["equal"],
+        "differences": comparison["differences"],
+        "compared": comparison["compared"],
+        "attempts": attempts,
+        "seconds": round(seconds, 1),
+    }
+
+
+def _without_timing(data: Any) -> Any:
+    if isinstance(data, dict):
+        return {k: _without_timing(v) for k, v in data.items() if k not in TIMING_KEYS}
+    if isinstance(data, list):
+        return [_without_timing(v) for v in data]
+    return data
+
+
+def compare_results(faulted: Path, reference: Path) -> dict[str, Any]:
+    """What differs between two results folders of one config, timings aside."""
+    faulted, reference = Path(faulted), Path(reference)
+    differences, compared = [], []
+    seeds = sorted(p.relative_to(reference) for p in (reference / "cells").glob("*/seed_*"))
+    for seed in seeds:
+        for name in BITWISE:
+            compared.append(f"{seed}/{name}")
+            a, b = faulted / seed / name, reference / seed / name
+            if not a.is_file() or a.read_bytes() != b.read_bytes():
+                differences.append(f"{seed}/{name}")
+        for name in ("checkpoint.json", "test_scores.json"):
+            compared.append(f"{seed}/{name}")
+            try:
+                a, b = (json.loads((d / seed / name).read_text()) for d in (faulted, reference))
+            except (OSError, ValueError):
+                differences.append(f"{seed}/{name}")
+                continue
+            if _without_timing(a) != _without_timing(b):
+                differences.append(f"{seed}/{name}")
+    compared.append("results.json")
+    try:
+        a, b = (json.loads((d / "results.json").read_text()) for d in (faulted, reference))
+        if _without_timing(a) != _without_timing(b):
+            differences.append("results.json")
+    except (OSError, ValueError):
+        differences.append("results.json")
+    return {"equal": not differences and bool(seeds), "differences": differences,
+            "compared": compared, "faulted": faulted}
