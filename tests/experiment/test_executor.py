@@ -18,6 +18,7 @@ from cc_drake import rollout
 from cc_drake.cli import main
 from cc_drake.experiment import resolve_config, run_experiment
 from cc_drake.experiment.executor import FolderMirror, apply_changes
+from cc_drake.experiment.manifest import check_manifest
 
 CONFIG = dict(rq="rq1", factor="mass", n_iterations=3, n_plans=2, objects=2, seeds=2)
 TINY = ["experiment", "rq1", "--factor", "mass", "--iterations", "3", "--plans", "2",
@@ -41,10 +42,15 @@ def _without_timing(data):
 
 
 def _results_content(out: Path) -> dict:
-    """Every results file (plots and versions aside) with its timing fields removed."""
+    """Every results file (plots and versions aside) with its timing fields removed; the
+    manifests checked instead of compared (they hash files holding timings)."""
     content = {}
     for path in sorted(out.rglob("*")):
         name = path.relative_to(out).as_posix()
+        if path.name == "manifest.json":
+            assert check_manifest(path.parent) == [], name
+            content[name] = "intact"
+            continue
         if not path.is_file() or name.startswith("plots/") or name == "versions.json":
             continue
         if path.suffix == ".json":
