@@ -5,9 +5,10 @@ cell) twice in subprocesses, into two folders:
 
 1. ``reference/``: uninterrupted; its wall time sets the scale of the kill moments.
 2. ``faulted/``: started again and again, each attempt hit by one fault at a random
-   moment (uniform between 0.2 s and the reference's time to its first checkpoint plus
-   1.5 iterations, so that most kills land in a search, some in the start-up, the test
-   or the writing of the results):
+   moment, log-uniform between 0.2 s and the reference's time to its first checkpoint
+   plus 1.5 iterations (so the kills spread over every stage, the start-up, the engine
+   build, the search, the test and the writing of the results, without the whole run
+   costing 20 reference runs):
 
    - SIGKILL of the whole command (its process group: the driver and its rollout
      workers), until ``kills`` attempts have been killed;
@@ -194,8 +195,10 @@ def run_fault_injection(*, out: str | os.PathLike, args: list[str], kills: int =
         else:
             fault = "sigkill"
         # a worker is killed once the engine runs: after the reference's first checkpoint
-        low = reference["first_checkpoint_seconds"] if fault == "worker_sigkill" else 0.2
-        delay = float(rng.uniform(low, longest))
+        if fault == "worker_sigkill":
+            delay = float(rng.uniform(reference["first_checkpoint_seconds"], longest))
+        else:
+            delay = float(np.exp(rng.uniform(np.log(0.2), np.log(longest))))
         attempts.append(_attempt(out / "faulted", args, fault=fault, delay=delay, rng=rng))
         if fault == "worker_sigkill" and not attempts[-1]["injected"]:
             faults.append(fault)  # no worker was alive at that moment: try again later
