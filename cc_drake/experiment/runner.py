@@ -63,26 +63,30 @@ from cc_drake.experiment.files import (
 from cc_drake.experiment.lock import FolderLock
 from cc_drake.experiment.manifest import (
     MANIFEST_NAME,
-    Damage,
     check_manifest,
-    remove_manifest,
     write_manifest,
 )
 from cc_drake.experiment.paper import cell_metadata
 from cc_drake.experiment.protocol import IterationRow, Planner
 from cc_drake.experiment.results import (
     cell_folder_name,
-    normalise_row,
     software_versions,
     write_results,
+)
+from cc_drake.experiment.seeds import (
+    SeedAudit,
+    audit_seed,
+    clear_damaged,
+    finished_row,
+    legacy_problems,
+    results_row,
 )
 
 __all__ = ["ExperimentReport", "WorkItem", "run_experiment", "work_items"]
 
 BACKENDS = ("serial", "threads", "processes", "ray")
 SELECTION_KEYS = ("rq", "factor", "levels", "chains", "seed", "seeds")
-TEST_SCORE_KEYS = ("rq", "cell", "factor", "planner", "seed", "f1", "silhouette", "reward",
-                   "best_search_reward", "seconds")
+
 
 
 @dataclass(frozen=True)
@@ -151,7 +155,7 @@ def run_experiment(
     with FolderLock(out):
         _check_saved_config(out, config)
         items = work_items(config, out)
-        audits = [_audit(item, planner, config) for item in items]
+        audits = [audit_seed(item, planner, config) for item in items]
         copies = _reusable(items, audits, out, config, reuse)
         with runner:
             write_text_atomic(out / "config.yaml", config.to_yaml())
@@ -173,7 +177,7 @@ def run_experiment(
     return ExperimentReport(out=out, rows=_finished_rows(rows), table=table)
 
 
-def _settle(items: list[WorkItem], audits: list[_Audit], copies, *, quiet: bool):
+def _settle(items: list[WorkItem], audits: list[SeedAudit], copies, *, quiet: bool):
     """Act on the audits (adopt, clear what is damaged) and the copies; the results row
     of every finished item, None for the others."""
     say = (lambda text: None) if quiet else (lambda text: print(text, file=sys.stderr))
@@ -184,18 +188,18 @@ def _settle(items: list[WorkItem], audits: list[_Audit], copies, *, quiet: bool)
             say(f"{name}: finished before manifests were written; its files check out, "
                 f"{MANIFEST_NAME} written")
         elif audit.state == "redo":
-            _clear_damaged(item, audit)
+            clear_damaged(item, audit)
             how = "from its checkpoint" if audit.keep_checkpoint else "from the start"
             say(f"{name}: damaged ({'; '.join(map(str, audit.damages))}): recomputing it {how}")
     for item, source in copies:
         _copy_seed_folder(source, item.directory)
         say(f"{item.cell} seed {item.seed}: copied from {source}")
-    rows = {index: _finished_row(item) if audit.state in ("finished", "adopt") else None
+    rows = {index: finished_row(item) if audit.state in ("finished", "adopt") else None
             for index, (item, audit) in enumerate(zip(items, audits, strict=True))}
     copied = {item.directory for item, _ in copies}
     for index, item in enumerate(items):
         if item.directory in copied:
-            rows[index] = _finished_row(item)
+            rows[index] = finished_row(item)
         elif rows[index] is not None:
             row = rows[index]
             say(f"{item.cell} seed {item.seed}: already done (F1 {row['f1']:.2f}, "
@@ -273,7 +277,7 @@ def _saved_config(saved: Path) -> dict[str, Any]:
     return old
 
 
-def _reusable(items: list[WorkItem], audits: list[_Audit], out: Path,
+def _reusable(items: list[WorkItem], audits: list[SeedAudit], out: Path,
               config: ExperimentConfig,
               folders: Sequence[str | os.PathLike]) -> list[tuple[WorkItem, Path]]:
     """(item, finished seed folder to copy) for each unfinished item that one of
@@ -304,10 +308,10 @@ def _reusable(items: list[WorkItem], audits: list[_Audit], out: Path,
             if not (source / "test_scores.json").exists():
                 continue
             donor = dataclasses.replace(item, directory=source)
-            _finished_row(donor)  # corrupt or another cell/seed: ValueError
+            finished_row(donor)  # corrupt or another cell/seed: ValueError
             damages = check_manifest(source)
             if damages is None:
-                damages = _legacy_problems(donor, config)
+                damages = legacy_problems(donor, config)
             if damages:
                 raise ValueError(f"reuse folder {folder}: {relative} is damaged "
                                  f"({'; '.join(map(str, damages))}); it cannot be reused")
@@ -340,146 +344,6 @@ def _copy_seed_folder(source: Path, target: Path) -> None:
     if target.exists():
         shutil.rmtree(target)
     staging.rename(target)
-
-
-@dataclass(frozen=True)
-class _Audit:
-    """What a seed folder holds: "finished" (its manifest holds), "adopt" (finished
-    without a manifest, every file checked), "redo" (damaged: ``damages``; recomputed
-    from its intact checkpoint if ``keep_checkpoint``, else from the start) or "todo"."""
-
-    state: str
-    damages: tuple = ()
-    keep_checkpoint: bool = False
-
-
-RECOMPUTABLE = ("scenario.yaml", "iterations.csv", "best_plan.npy", "test_trajectories.npy",
-                "test_labels.npy", "test_factors.npy", "test_scores.json", "policy.zip",
-                "ppo_summary.json", MANIFEST_NAME)
-"""The files of a finished seed that a resume from its finished checkpoint rewrites."""
-
-
-def _audit(item: WorkItem, planner: Planner, config: ExperimentConfig) -> _Audit:
-    """Check a seed folder, read only (ValueError naming a corrupt checkpoint of an
-    unfinished seed)."""
-    damages = check_manifest(item.directory)
-    if damages == []:
-        _finished_row(item)
-        return _Audit("finished")
-    if damages is None:
-        if not (item.directory / "test_scores.json").exists():
-            _check_existing(item, planner)
-            return _Audit("todo")
-        damages = _legacy_problems(item, config, planner)
-        if not damages:
-            return _Audit("adopt")
-    keep = (all(d.name in RECOMPUTABLE for d in damages)
-            and not _checkpoint_problems(item, planner, complete=True))
-    return _Audit("redo", damages=tuple(damages), keep_checkpoint=keep)
-
-
-def _clear_damaged(item: WorkItem, audit: _Audit) -> None:
-    """Make a damaged seed unfinished: manifest and test scores first, then what the
-    resume rewrites (everything, without a usable checkpoint)."""
-    remove_manifest(item.directory)
-    (item.directory / "test_scores.json").unlink(missing_ok=True)
-    if not audit.keep_checkpoint:
-        shutil.rmtree(item.directory)
-        return
-    for name in RECOMPUTABLE:
-        (item.directory / name).unlink(missing_ok=True)
-
-
-def _checkpoint_problems(item: WorkItem, planner: Planner | None, *,
-                         complete: bool) -> list[Damage]:
-    """What is wrong with a seed's checkpoint ([] if usable; ``complete``: it must hold
-    every iteration)."""
-    if planner is None:
-        return []
-    store = CheckpointStore(item.directory, identity=item.identity(planner.name))
-    try:
-        state = store.load()
-        if state is None:
-            return [Damage("checkpoint.json", "missing")]
-        planner.check_state(state, seed=item.planner_seed)
-    except ValueError as error:
-        return [Damage("checkpoint.json", str(error))]
-    if complete and len(store.rows) != planner.n_iterations:
-        return [Damage("checkpoint.json", f"{len(store.rows)} iterations of "
-                                          f"{planner.n_iterations}")]
-    return []
-
-
-def _legacy_problems(item: WorkItem, config: ExperimentConfig,
-                     planner: Planner | None = None) -> list[Damage]:
-    """The damage of a finished seed without a manifest, found by reading every file:
-    test scores, best plan and test arrays (shapes), checkpoint and iterations.csv."""
-    problems = []
-    try:
-        _finished_row(item)
-    except ValueError as error:
-        problems.append(Damage("test_scores.json", str(error)))
-    n_test = sum(config.objects.test)
-    shapes = {"best_plan.npy": lambda a: a.shape == (6, 9),
-              "test_trajectories.npy": lambda a: a.ndim == 3 and len(a) == n_test,
-              "test_labels.npy": lambda a: a.shape == (n_test,),
-              "test_factors.npy": lambda a: a.ndim == 2 and len(a) == n_test}
-    for name, fits in shapes.items():
-        try:
-            array = np.load(item.directory / name, allow_pickle=False)
-        except FileNotFoundError:
-            problems.append(Damage(name, "missing"))
-            continue
-        except (OSError, ValueError, EOFError) as error:
-            problems.append(Damage(name, f"unreadable ({error})"))
-            continue
-        if not fits(array):
-            problems.append(Damage(name, f"shape {array.shape} does not fit the run"))
-    problems += _checkpoint_problems(item, planner, complete=True)
-    csv_path = item.directory / "iterations.csv"
-    if planner is not None and not problems:
-        try:
-            lines = csv_path.read_text(encoding="utf-8").splitlines()
-        except (OSError, UnicodeDecodeError) as error:
-            lines = None
-            problems.append(Damage("iterations.csv", f"unreadable ({error})"))
-        if lines is not None and len(lines) != planner.n_iterations + 1:
-            problems.append(Damage("iterations.csv", f"{len(lines) - 1} rows of "
-                                                     f"{planner.n_iterations}"))
-    return problems
-
-
-def _check_existing(item: WorkItem, planner: Planner) -> None:
-    """ValueError naming the file for a corrupt checkpoint of an unfinished seed."""
-    store = CheckpointStore(item.directory, identity=item.identity(planner.name))
-    state = store.load()
-    if state is not None:
-        try:
-            planner.check_state(state, seed=item.planner_seed)
-        except ValueError as error:
-            raise store.fail(str(error)) from None
-
-
-def _finished_row(item: WorkItem) -> dict[str, Any] | None:
-    """The results row of a finished seed (from test_scores.json), or None."""
-    path = item.directory / "test_scores.json"
-    if not path.exists():
-        return None
-    scores = read_json(path, what="test scores")
-    if isinstance(scores, dict):
-        scores = normalise_row(scores)  # folders written before c, s, r were renamed
-    missing = [key for key in TEST_SCORE_KEYS if not isinstance(scores, dict) or key not in scores]
-    if missing or scores["cell"] != item.cell or scores["seed"] != item.seed:
-        raise ValueError(f"test scores {path} are corrupt (missing {missing} or another "
-                         "cell/seed); delete the file to redo that seed")
-    return _row(scores)
-
-
-def _row(scores: dict[str, Any]) -> dict[str, Any]:
-    """The results row of a seed's test scores (degenerate and n_failed when recorded)."""
-    row = {key: scores[key] for key in TEST_SCORE_KEYS}
-    row.update({key: scores[key] for key in ("degenerate", "n_failed") if key in scores})
-    return row
 
 
 def _write_versions(out: Path) -> None:
@@ -590,7 +454,7 @@ def _test(item: WorkItem, *, config, planner, sets, scorer, best_plan, fit_rollo
     }
     write_json_atomic(item.directory / "test_scores.json", scores)
     write_manifest(item.directory)
-    return _row(scores)
+    return results_row(scores)
 
 
 def _seeded_scenario(item: WorkItem, config: ExperimentConfig):
