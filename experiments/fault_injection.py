@@ -31,6 +31,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--worker-kills", type=int, default=3,
                         help="rollout workers killed with SIGKILL (default 3)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the fault moments")
+    parser.add_argument("--longest", type=float, default=None,
+                        help="longest kill delay (s); given, the reference runs beside the "
+                        "faulted run (default: measured on the reference, run first)")
     parser.add_argument("--extra", nargs=argparse.REMAINDER, default=[],
                         help="more options for cc-drake experiment (e.g. --iterations 2)")
     args = parser.parse_args(argv)
@@ -38,7 +41,8 @@ def main(argv: list[str] | None = None) -> int:
                "--backend", "processes", "--workers", "2", *args.extra]
     try:
         summary = run_fault_injection(out=args.out, args=command, kills=args.kills,
-                                      worker_kills=args.worker_kills, seed=args.seed)
+                                      worker_kills=args.worker_kills, seed=args.seed,
+                                      longest=args.longest)
     except (ValueError, RuntimeError) as error:
         print(f"fault_injection.py: error: {error}", file=sys.stderr)
         return 2

@@ -16,9 +16,10 @@ cell) twice in subprocesses, into two folders:
      ``worker_kills`` of the attempts while the seed is unfinished (between the
      reference's first checkpoint and the longest delay), the command then left to go
      on (the engine restarts the worker) until a SIGKILL of the command;
-   - one attempt started under a file-size limit (``RLIMIT_FSIZE``, the ``ulimit -f``
-     of a full disk) once the folder has a checkpoint: it must fail with exit 2 and an
-     error naming the file, without a traceback;
+   - one attempt started under a file-size limit of 4 KiB (``RLIMIT_FSIZE``, the
+     ``ulimit -f`` of a full disk) once the folder has a checkpoint (or half the kills
+     are done), left to run until a write fails: it must end with exit 2 and an error
+     naming the file, without a traceback;
 
    then resumed without faults to the end.
 
@@ -101,15 +102,31 @@ def _progress(out: Path) -> dict[str, Any]:
     return {"iterations": iterations, "finished_seeds": finished}
 
 
+class _Reference:
+    """The uninterrupted run, in the background; :meth:`wait` -> its timings."""
+
+    def __init__(self, out: Path, args: list[str]):
+        self.out, self.start = out, time.monotonic()
+        self.process = _launch(out, args)
+        self.first: float | None = None
+
+    def poll(self) -> None:
+        if self.first is None and any((self.out / "cells").glob("*/seed_*/checkpoint.json")):
+            self.first = time.monotonic() - self.start
+
+    def wait(self) -> dict[str, Any]:
+        while self.process.poll() is None:
+            self.poll()
+            time.sleep(0.05)
+        return _reference_timing(self.out, self.process, self.start, self.first)
+
+
 def _reference(out: Path, args: list[str]) -> dict[str, Any]:
     """Run the reference; its wall time and the time its first checkpoint appeared."""
-    start = time.monotonic()
-    process = _launch(out, args)
-    first = None
-    while process.poll() is None:
-        if first is None and any((out / "cells").glob("*/seed_*/checkpoint.json")):
-            first = time.monotonic() - start
-        time.sleep(0.05)
+    return _Reference(out, args).wait()
+
+
+def _reference_timing(out: Path, process, start: float, first: float | None) -> dict[str, Any]:
     _, error = process.communicate()
     if process.returncode != 0:
         raise RuntimeError(f"the reference run failed (exit {process.returncode}): {error}")
@@ -163,11 +180,14 @@ def _attempt(out: Path, args: list[str], *, fault: str, delay: float,
 
 
 def run_fault_injection(*, out: str | os.PathLike, args: list[str], kills: int = 20,
-                        worker_kills: int = 3, seed: int = 0,
-                        max_attempts: int | None = None) -> dict[str, Any]:
+                        worker_kills: int = 3, seed: int = 0, max_attempts: int | None = None,
+                        longest: float | None = None) -> dict[str, Any]:
     """Run the reference and the faulted run of ``cc-drake experiment ARGS`` below
     ``out`` (module doc); the summary. args: the command's arguments after
-    ``experiment`` (they should include ``--backend processes`` for worker kills)."""
+    ``experiment`` (they should include ``--backend processes`` for worker kills).
+    longest: the longest kill delay in seconds; given, the reference runs beside the
+    faulted run instead of before it (worker kills then come after the faulted run's
+    own first checkpoint)."""
     out = Path(out)
     if kills < 1 or worker_kills < 0:
         raise ValueError(f"kills {kills} must be >= 1 and worker_kills {worker_kills} >= 0")
@@ -177,8 +197,14 @@ def run_fault_injection(*, out: str | os.PathLike, args: list[str], kills: int =
     out.mkdir(parents=True, exist_ok=True)
     rng = np.random.default_rng(seed)
     start = time.monotonic()
-    reference = _reference(out / "reference", args)
-    longest = reference["first_checkpoint_seconds"] + 1.5 * reference["iteration_seconds"]
+    if longest is None:
+        background = None
+        reference = _reference(out / "reference", args)
+        longest = reference["first_checkpoint_seconds"] + 1.5 * reference["iteration_seconds"]
+        first_checkpoint = reference["first_checkpoint_seconds"]
+    else:
+        background = _Reference(out / "reference", args)
+        first_checkpoint = 0.25 * longest
     faults = ["worker_sigkill"] * worker_kills
     attempts: list[dict[str, Any]] = []
     max_attempts = 3 * (kills + worker_kills) if max_attempts is None else max_attempts
@@ -188,15 +214,19 @@ def run_fault_injection(*, out: str | os.PathLike, args: list[str], kills: int =
         if killed >= kills and not faults and disk_full_done:
             break
         progress = _progress(out / "faulted")
-        if not disk_full_done and progress["iterations"] >= 1:
+        if progress["finished_seeds"]:
+            faults = []  # nothing left for a worker to do: no worker kill possible
+        if not disk_full_done and (progress["iterations"] >= 1 or killed >= kills // 2):
             fault, disk_full_done = "disk_full", True
         elif faults and progress["finished_seeds"] == 0 and rng.random() < 0.5:
             fault = faults.pop()
         else:
             fault = "sigkill"
         # a worker is killed once the engine runs: after the reference's first checkpoint
+        if background is not None:
+            background.poll()
         if fault == "worker_sigkill":
-            delay = float(rng.uniform(reference["first_checkpoint_seconds"], longest))
+            delay = float(rng.uniform(first_checkpoint, longest))
         else:
             delay = float(np.exp(rng.uniform(np.log(0.2), np.log(longest))))
         attempts.append(_attempt(out / "faulted", args, fault=fault, delay=delay, rng=rng))
@@ -204,13 +234,15 @@ def run_fault_injection(*, out: str | os.PathLike, args: list[str], kills: int =
             faults.append(fault)  # no worker was alive at that moment: try again later
     final = _launch(out / "faulted", args)
     _, error = final.communicate()
+    if background is not None:
+        reference = background.wait()
     comparison = compare_results(out / "faulted", out / "reference")
     return _summary(args, reference, attempts, final.returncode, error, comparison,
-                    seconds=time.monotonic() - start)
+                    seconds=time.monotonic() - start, longest=longest)
 
 
 def _summary(args, reference, attempts, final_exit, final_error, comparison, *,
-             seconds: float) -> dict[str, Any]:
+             seconds: float, longest: float) -> dict[str, Any]:
     from cc_drake.experiment.manifest import verify_folder
 
     sigkills = [a for a in attempts if a["fault"] == "sigkill" and a["exit"] == -signal.SIGKILL]
@@ -222,6 +254,7 @@ def _summary(args, reference, attempts, final_exit, final_error, comparison, *,
     return {
         "command": ["cc-drake", "experiment", *args],
         "reference_seconds": round(reference["seconds"], 1),
+        "longest_delay_seconds": round(longest, 1),
         "faults_injected": {"driver_sigkill": len(sigkills), "worker_sigkill": len(workers),
                             "disk_full": len(disk)},
         "faults_survived": {
