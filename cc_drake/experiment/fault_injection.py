@@ -106,19 +106,32 @@ class _Reference:
     """The uninterrupted run, in the background; :meth:`wait` -> its timings."""
 
     def __init__(self, out: Path, args: list[str]):
-        self.out, self.start = out, time.monotonic()
+        self.out, self.args, self.start = out, args, time.monotonic()
         self.process = _launch(out, args)
         self.first: float | None = None
+        self.interruptions: list[int] = []
 
     def poll(self) -> None:
         if self.first is None and any((self.out / "cells").glob("*/seed_*/checkpoint.json")):
             self.first = time.monotonic() - self.start
+        code = self.process.poll()
+        if code in (130, 143, -signal.SIGTERM, -signal.SIGINT) and len(self.interruptions) < 5:
+            # stopped from outside (a shared machine): it resumes, as any run does
+            self.process.communicate()
+            self.interruptions.append(code)
+            self.process = _launch(self.out, self.args)
 
     def wait(self) -> dict[str, Any]:
-        while self.process.poll() is None:
+        while True:
             self.poll()
+            if self.process.poll() is not None and self.process.poll() not in (
+                    130, 143, -signal.SIGTERM, -signal.SIGINT):
+                break
+            if self.process.poll() is not None and len(self.interruptions) >= 5:
+                break
             time.sleep(0.05)
-        return _reference_timing(self.out, self.process, self.start, self.first)
+        timing = _reference_timing(self.out, self.process, self.start, self.first)
+        return {**timing, "interrupted_from_outside": self.interruptions}
 
 
 def _reference(out: Path, args: list[str]) -> dict[str, Any]:
@@ -254,6 +267,7 @@ def _summary(args, reference, attempts, final_exit, final_error, comparison, *,
     return {
         "command": ["cc-drake", "experiment", *args],
         "reference_seconds": round(reference["seconds"], 1),
+        "reference_interrupted_from_outside": reference.get("interrupted_from_outside", []),
         "longest_delay_seconds": round(longest, 1),
         "faults_injected": {"driver_sigkill": len(sigkills), "worker_sigkill": len(workers),
                             "disk_full": len(disk)},
