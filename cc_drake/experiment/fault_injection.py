@@ -13,9 +13,10 @@ cell) twice in subprocesses, into two folders:
    - SIGKILL of the whole command (its process group: the driver and its rollout
      workers), until ``kills`` attempts have been killed;
    - SIGKILL of one rollout worker process (``--backend processes``) in
-     ``worker_kills`` of the attempts while the seed is unfinished (between the
-     reference's first checkpoint and the longest delay), the command then left to go
-     on (the engine restarts the worker) until a SIGKILL of the command;
+     ``worker_kills`` of the attempts while the seed is unfinished, at a random moment
+     (uniform, up to a quarter of the longest delay) after the command's workers are up,
+     the command then left to go on (the engine restarts the worker) for a random while
+     before a SIGKILL of the command, if it still runs;
    - one attempt started under a file-size limit of 4 KiB (``RLIMIT_FSIZE``, the
      ``ulimit -f`` of a full disk) once the folder has a checkpoint (or half the kills
      are done), left to run until a write fails: it must end with exit 2 and an error
@@ -151,33 +152,47 @@ def _reference_timing(out: Path, process, start: float, first: float | None) -> 
             "iteration_seconds": iteration}
 
 
+def _kill_a_worker(process: subprocess.Popen, record: dict[str, Any], *, delay: float,
+                   rng: np.random.Generator) -> None:
+    """Once the command's rollout workers are up, wait ``delay`` more seconds, SIGKILL
+    one of them, let the command go on (its engine restarts the worker) for a random
+    while, then SIGKILL the command if it still runs."""
+    workers = []
+    while process.poll() is None and not workers:
+        workers = _workers(process.pid)
+        time.sleep(0.1)
+    deadline = time.monotonic() + delay
+    while process.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.01)
+    workers = _workers(process.pid) if process.poll() is None else []
+    if not workers:
+        record["injected"] = False  # the command ended first
+        return
+    victim = int(rng.choice(workers))
+    os.kill(victim, signal.SIGKILL)
+    record.update(injected=True, worker_pid=victim)
+    more = float(rng.uniform(0.5, max(2.0 * delay, 1.0)))
+    deadline = time.monotonic() + more
+    while process.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.01)
+    if process.poll() is None:
+        _kill(process)
+        record["then_sigkill_after"] = round(more, 3)
+
+
 def _attempt(out: Path, args: list[str], *, fault: str, delay: float,
              rng: np.random.Generator) -> dict[str, Any]:
     """One attempt of the faulted run with one fault at ``delay`` seconds."""
     process = _launch(out, args, file_limit=4096 if fault == "disk_full" else None)
     record: dict[str, Any] = {"fault": fault, "delay": round(delay, 3)}
-    deadline = time.monotonic() + delay
+    deadline = time.monotonic() + (0.0 if fault == "worker_sigkill" else delay)
     while process.poll() is None and time.monotonic() < deadline:
         time.sleep(0.01)
     if fault == "sigkill" and process.poll() is None:
         _kill(process)
         record["injected"] = True
     elif fault == "worker_sigkill" and process.poll() is None:
-        workers = _workers(process.pid)
-        if workers:
-            victim = int(rng.choice(workers))
-            os.kill(victim, signal.SIGKILL)
-            record.update(injected=True, worker_pid=victim)
-        else:
-            record["injected"] = False  # no worker alive at that moment
-        # the run goes on; the next fault is a kill of the driver
-        more = float(rng.uniform(0.5, max(delay, 1.0)))
-        deadline = time.monotonic() + more
-        while process.poll() is None and time.monotonic() < deadline:
-            time.sleep(0.01)
-        if process.poll() is None:
-            _kill(process)
-            record["then_sigkill_after"] = round(more, 3)
+        _kill_a_worker(process, record, delay=delay, rng=rng)
     _, error = process.communicate()
     record["exit"] = process.returncode
     record.setdefault("injected", fault == "disk_full")
@@ -214,10 +229,8 @@ def run_fault_injection(*, out: str | os.PathLike, args: list[str], kills: int =
         background = None
         reference = _reference(out / "reference", args)
         longest = reference["first_checkpoint_seconds"] + 1.5 * reference["iteration_seconds"]
-        first_checkpoint = reference["first_checkpoint_seconds"]
     else:
         background = _Reference(out / "reference", args)
-        first_checkpoint = 0.25 * longest
     faults = ["worker_sigkill"] * worker_kills
     attempts: list[dict[str, Any]] = []
     max_attempts = 3 * (kills + worker_kills) if max_attempts is None else max_attempts
@@ -238,8 +251,8 @@ def run_fault_injection(*, out: str | os.PathLike, args: list[str], kills: int =
         # a worker is killed once the engine runs: after the reference's first checkpoint
         if background is not None:
             background.poll()
-        if fault == "worker_sigkill":
-            delay = float(rng.uniform(first_checkpoint, longest))
+        if fault == "worker_sigkill":  # counted from the moment the workers are up
+            delay = float(rng.uniform(0.2, 0.25 * longest))
         else:
             delay = float(np.exp(rng.uniform(np.log(0.2), np.log(longest))))
         attempts.append(_attempt(out / "faulted", args, fault=fault, delay=delay, rng=rng))
