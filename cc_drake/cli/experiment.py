@@ -144,7 +144,13 @@ def _write_plots(out: Path, *, quiet: bool) -> None:
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore" if quiet else "default")
-        paths = write_result_plots(out)
+        try:
+            paths = write_result_plots(out)
+        except OSError as error:  # matplotlib and Graphviz do not always name the file
+            from cc_drake.experiment.files import WriteError
+
+            raise WriteError(error.errno or 0, error.strerror or str(error),
+                             error.filename or str(out / "plots")) from None
     if not quiet:
         print(f"plots: {len(paths)} files in {out / 'plots'}", file=sys.stderr)
 

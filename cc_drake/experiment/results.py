@@ -102,7 +102,9 @@ def software_versions() -> dict[str, Any]:
     try:
         sha = subprocess.run(["git", "-C", str(source), "rev-parse", "HEAD"],
                              capture_output=True, text=True, timeout=10)
-        dirty = subprocess.run(["git", "-C", str(source), "status", "--porcelain"],
+        # --no-optional-locks: a run killed during it must not leave .git/index.lock
+        dirty = subprocess.run(["git", "--no-optional-locks", "-C", str(source), "status",
+                                "--porcelain"],
                                capture_output=True, text=True, timeout=10)
     except (OSError, subprocess.SubprocessError):
         return versions
