@@ -87,7 +87,8 @@ def add_options(parser: argparse.ArgumentParser) -> None:
 def add_execution_options(parser: argparse.ArgumentParser, *, quiet_help: str) -> None:
     """--backend, --workers, --quiet: how the rollout engine runs (also for estimate)."""
     parser.add_argument("--backend", default="threads",
-                        help="rollout backend: threads (default), processes, serial or ray")
+                        help="rollout backend: threads (default), processes, serial or ray "
+                        "(Ray actors, one CPU each, on a local Ray started for the run)")
     parser.add_argument("--workers", type=int, default=None,
                         help="rollout workers (default 2; 1 for serial)")
     parser.add_argument("--quiet", action="store_true", help=quiet_help)
@@ -143,7 +144,13 @@ def _write_plots(out: Path, *, quiet: bool) -> None:
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore" if quiet else "default")
-        paths = write_result_plots(out)
+        try:
+            paths = write_result_plots(out)
+        except OSError as error:  # matplotlib and Graphviz do not always name the file
+            from cc_drake.experiment.files import WriteError
+
+            raise WriteError(error.errno or 0, error.strerror or str(error),
+                             error.filename or str(out / "plots")) from None
     if not quiet:
         print(f"plots: {len(paths)} files in {out / 'plots'}", file=sys.stderr)
 
@@ -156,8 +163,6 @@ def script_main(rq: str, argv: list[str] | None = None) -> int:
     add_options(parser)
     args = parser.parse_args(argv)
     args.rq, args.command = rq, "experiment"
-    try:
-        return run(args)
-    except (ValueError, FileNotFoundError, PermissionError) as error:
-        print(f"{rq}.py: error: {error}", file=sys.stderr)
-        return 2
+    from cc_drake.cli import run_command
+
+    return run_command(f"{rq}.py", lambda: run(args))
