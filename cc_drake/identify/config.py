@@ -1,0 +1,139 @@
+"""What an identifier is built from: the design of its pushes, the budget, the seed.
+
+An :class:`IdentifyConfig` is plain data, written as ``config.yaml`` into the build
+folder (``yaml.safe_dump`` of :meth:`IdentifyConfig.to_dict`); a folder holding another
+config is refused, naming the fields that differ.
+
+The simulation budget is counted in episodes and shared by the design and the training
+set: a ``cem`` design spends ``search_episodes`` on its searches and trains on
+``(budget - search_episodes) // pushes`` cubes, a ``random`` design trains on
+``budget // pushes`` cubes, so the designs are compared at equal budget.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from typing import Any
+
+from cc_drake.checks import is_int
+from cc_drake.factors import FACTOR_NAMES
+
+__all__ = ["DESIGNS", "ESTIMATORS", "PROFILES", "IdentifyConfig", "resolve_identify_config"]
+
+DESIGNS = ("random", "cem")
+"""The fixed designs: K random plans, or one CEM search per factor (RQ1's)."""
+ESTIMATORS = ("nsf", "maf")
+"""sbi's density estimators offered (a neural spline flow, a masked autoregressive flow)."""
+PROFILES = ("quick", "default")
+
+MAX_PUSHES = len(FACTOR_NAMES)
+"""At most one push per factor: the cem design searches one plan per factor."""
+
+
+@dataclasses.dataclass(frozen=True)
+class IdentifyConfig:
+    """How an identifier is built.
+
+    Attributes:
+        pushes: K, the plans run on every cube (one episode each), 1..5.
+        design: ``random`` or ``cem`` (:data:`DESIGNS`).
+        profile: the name of the budget preset it came from.
+        budget: simulation episodes for the design and the training set together.
+        seed: every random draw of the build derives from it.
+        cem_plans, cem_iterations, cem_objects: the cem design's search per factor: plans
+            per iteration, iterations, objects per group in the fit and in the eval set.
+        estimator: sbi's density estimator, ``nsf`` or ``maf``.
+        chunk: training cubes simulated (and saved) together.
+    """
+
+    pushes: int = 3
+    design: str = "random"
+    profile: str = "default"
+    budget: int = 900
+    seed: int = 0
+    cem_plans: int = 3
+    cem_iterations: int = 2
+    cem_objects: int = 3
+    estimator: str = "nsf"
+    chunk: int = 50
+
+    def __post_init__(self) -> None:
+        _check_int("pushes", self.pushes, 1, MAX_PUSHES)
+        if self.design not in DESIGNS:
+            raise ValueError(f"design {self.design!r} is unknown; choose one of "
+                             f"{', '.join(DESIGNS)}")
+        if self.estimator not in ESTIMATORS:
+            raise ValueError(f"estimator {self.estimator!r} is unknown; choose one of "
+                             f"{', '.join(ESTIMATORS)}")
+        _check_int("seed", self.seed, 0)
+        for name in ("cem_plans", "cem_iterations", "cem_objects", "chunk"):
+            _check_int(name, getattr(self, name), 1)
+        _check_int("budget", self.budget, 1)
+        if self.train_cubes < 20:
+            raise ValueError(
+                f"budget {self.budget} is too small: the {self.design} design leaves "
+                f"{self.train_cubes} training cubes of {self.pushes} pushes (at least 20 "
+                f"needed; the design itself spends {self.design_episodes} episodes)")
+
+    @property
+    def searched_factors(self) -> tuple[str, ...]:
+        """The factors the cem design searches a plan for, one per push, in order."""
+        return FACTOR_NAMES[: self.pushes] if self.design == "cem" else ()
+
+    @property
+    def search_episodes_per_factor(self) -> int:
+        """CEM's plans on 4 x cem_objects objects, plus the best plan's rerun on them."""
+        objects = 4 * self.cem_objects
+        return self.cem_iterations * self.cem_plans * objects + objects
+
+    @property
+    def design_episodes(self) -> int:
+        return len(self.searched_factors) * self.search_episodes_per_factor
+
+    @property
+    def train_cubes(self) -> int:
+        return (self.budget - self.design_episodes) // self.pushes
+
+    def to_dict(self) -> dict[str, Any]:
+        return dataclasses.asdict(self)
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> IdentifyConfig:
+        unknown = sorted(set(data) - {f.name for f in dataclasses.fields(cls)})
+        if unknown:
+            raise ValueError(f"identify config: unknown field(s) {unknown}")
+        return cls(**data)
+
+
+def _check_int(name: str, value: Any, low: int, high: int | None = None) -> None:
+    if not is_int(value) or value < low or (high is not None and value > high):
+        bound = f"in {low}..{high}" if high is not None else f">= {low}"
+        raise ValueError(f"{name} {value!r} is invalid: must be an integer {bound}")
+
+
+_PROFILES = {
+    # A smoke build: seconds of simulation for a random design.
+    "quick": dict(budget=240, cem_plans=2, cem_iterations=1, cem_objects=2),
+    # The measured build of docs/identify.md.
+    "default": dict(budget=900, cem_plans=3, cem_iterations=2, cem_objects=3),
+}
+
+
+def resolve_identify_config(*, pushes: int = 3, design: str = "random",
+                            profile: str = "default", seed: int = 0,
+                            budget: int | None = None, **overrides: Any) -> IdentifyConfig:
+    """The config of a profile (``quick`` or ``default``), with optional overrides.
+
+    >>> resolve_identify_config(pushes=3, design="random").train_cubes
+    300
+    >>> resolve_identify_config(pushes=3, design="cem").train_cubes
+    216
+    """
+    if profile not in _PROFILES:
+        raise ValueError(f"profile {profile!r} is unknown; choose one of {', '.join(PROFILES)}")
+    fields = dict(_PROFILES[profile])
+    if budget is not None:
+        fields["budget"] = budget
+    fields.update({k: v for k, v in overrides.items() if v is not None})
+    return IdentifyConfig(pushes=pushes, design=design, profile=profile, seed=seed, **fields)
