@@ -80,6 +80,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     evaluate.add_argument("--cubes", type=int, default=200, help="held-out cubes (default 200)")
     evaluate.add_argument("--recording", type=Path, default=None,
                           help="also identify this recording's cubes, beside Drake's")
+    evaluate.add_argument("--drake-twin", action="store_true",
+                          help="also simulate the recording's cubes in Drake (paired rows)")
     evaluate.add_argument("--seed", type=int, default=0)
     _execution_options(evaluate)
     evaluate.set_defaults(func=run_evaluate)
@@ -162,7 +164,8 @@ def run_evaluate(args: argparse.Namespace) -> int:
     from cc_drake.identify.evaluate import evaluate_identifier
 
     report = evaluate_identifier(directory=args.directory, cubes=args.cubes,
-                                 recording=args.recording, seed=args.seed,
+                                 recording=args.recording, drake_twin=args.drake_twin,
+                                 seed=args.seed,
                                  engines=_engines(args), quiet=args.quiet)
     print(report.table)
     if not args.quiet:

@@ -8,9 +8,9 @@ coverage of the 50 % and 90 % intervals with binomial intervals, SBC ranks, the 
 of the posterior mean as a fraction of the range (:mod:`cc_drake.identify.calibration`).
 
 With a recording (:mod:`cc_drake.fidelity.recording`, its plans the build's
-``plans.npy``), its cubes are identified from the recorded episodes, and the same cubes
-are simulated in Drake and identified too, so both rows come from the same factor
-values. Files in ``DIR/evaluation/``: results.json, table.md, per_cube.csv,
+``plans.npy``), its cubes are identified from the recorded episodes; with
+``drake_twin`` the same cubes are also simulated in Drake and identified, so both rows
+come from the same factor values. Files in ``DIR/evaluation/``: results.json, table.md, per_cube.csv,
 coverage.png/svg, sbc.png/svg, posteriors.png/svg.
 """
 
@@ -103,10 +103,11 @@ def _rows(values, draws) -> tuple[list[dict], int]:
     return factor_table(values[good], draws[good], WIDTHS, FACTOR_NAMES), int((~good).sum())
 
 
-def evaluate_identifier(*, directory, cubes: int = 200, recording=None, seed: int = 0,
-                        engines=None, quiet: bool = False) -> EvaluationReport:
+def evaluate_identifier(*, directory, cubes: int = 200, recording=None, drake_twin: bool = False,
+                        seed: int = 0, engines=None, quiet: bool = False) -> EvaluationReport:
     """Evaluate the identifier in ``directory`` (see the module doc); the folder, the
-    options and the recording are checked before anything is simulated."""
+    options and the recording are checked before anything is simulated. drake_twin:
+    also simulate the recording's cubes in Drake and identify them (the paired rows)."""
     from cc_drake.checks import is_int
 
     if not is_int(cubes) or cubes < 10:
@@ -127,7 +128,8 @@ def evaluate_identifier(*, directory, cubes: int = 200, recording=None, seed: in
                "heldout": {"cubes": cubes, "failed": failed, "rows": rows}}
     per_cube = {"heldout": (values, draws, failures)}
     if loaded is not None:
-        info, recorded = _recording_rows(identifier, loaded, out, engines, seed, quiet)
+        info, recorded = _recording_rows(identifier, loaded, out, engines, seed, quiet,
+                                         drake_twin)
         results["recording"] = info
         per_cube.update(recorded)
     results["seconds"] = time.perf_counter() - start
@@ -141,20 +143,23 @@ def evaluate_identifier(*, directory, cubes: int = 200, recording=None, seed: in
     return EvaluationReport(out=out, results=results, table=table)
 
 
-def _recording_rows(identifier, recording, out, engines, seed, quiet):
+def _recording_rows(identifier, recording, out, engines, seed, quiet, drake_twin):
     summaries, values = recording_summaries(recording)
     original = _draws(identifier, summaries, seed)
+    original_rows, original_failed = _rows(values, original)
+    info = {"source": str(recording.source), "cubes": len(values),
+            "original": {"failed": original_failed, "rows": original_rows}}
+    per_cube = {"recording_original": (values, original, [None] * len(values))}
+    if not drake_twin:
+        return info, per_cube
     drake_summaries, drake_failures = simulate_chunks(
         out / "recording_drake", values, identifier.plans, engines,
         chunk=identifier.config.chunk, desc="recording cubes in Drake", quiet=quiet)
     drake = _draws(identifier, drake_summaries, seed)
-    original_rows, original_failed = _rows(values, original)
     drake_rows, drake_failed = _rows(values, drake)
-    info = {"source": str(recording.source), "cubes": len(values),
-            "original": {"failed": original_failed, "rows": original_rows},
-            "drake": {"failed": drake_failed, "rows": drake_rows}}
-    return info, {"recording_original": (values, original, [None] * len(values)),
-                  "recording_drake": (values, drake, drake_failures)}
+    info["drake"] = {"failed": drake_failed, "rows": drake_rows}
+    per_cube["recording_drake"] = (values, drake, drake_failures)
+    return info, per_cube
 
 
 def _table(results: dict) -> str:
@@ -163,8 +168,9 @@ def _table(results: dict) -> str:
              f"budget {config['budget']} episodes, seed {config['seed']}", ""]
     sets = [("held-out Drake cubes", results["heldout"])]
     if "recording" in results:
-        sets += [("recording: the original's episodes", results["recording"]["original"]),
-                 ("recording's cubes simulated in Drake", results["recording"]["drake"])]
+        sets.append(("recording: the original's episodes", results["recording"]["original"]))
+        if "drake" in results["recording"]:
+            sets.append(("recording's cubes simulated in Drake", results["recording"]["drake"]))
     for title, block in sets:
         count = block["rows"][0]["cubes"] if block["rows"] else 0
         lines += [f"## {title} ({count} cubes, {block['failed']} failed)", "",

@@ -28,8 +28,9 @@ _SETS = (("heldout", "held-out (Drake)"), ("original", "recording: original"),
 def _blocks(results: dict) -> list[tuple[str, dict]]:
     blocks = [(_SETS[0][1], results["heldout"])]
     if "recording" in results:
-        blocks += [(_SETS[1][1], results["recording"]["original"]),
-                   (_SETS[2][1], results["recording"]["drake"])]
+        blocks.append((_SETS[1][1], results["recording"]["original"]))
+        if "drake" in results["recording"]:
+            blocks.append((_SETS[2][1], results["recording"]["drake"]))
     return blocks
 
 
