@@ -122,10 +122,13 @@ def evaluate_identifier(*, directory, cubes: int = 200, recording=None, drake_tw
                                           chunk=identifier.config.chunk, desc="held-out cubes",
                                           quiet=quiet)
     draws = _draws(identifier, summaries, seed)
+    leakage = identifier.posterior.last_leakage
     rows, failed = _rows(values, draws)
     results = {"directory": str(directory), "config": identifier.config.to_dict(),
                "posterior": identifier.posterior.info, "seed": seed,
-               "heldout": {"cubes": cubes, "failed": failed, "rows": rows}}
+               "heldout": {"cubes": cubes, "failed": failed, "rows": rows,
+                           "leakage_mean": float(np.nanmean(leakage)),
+                           "leakage_max": float(np.nanmax(leakage))}}
     per_cube = {"heldout": (values, draws, failures)}
     if loaded is not None:
         info, recorded = _recording_rows(identifier, loaded, out, engines, seed, quiet,
@@ -146,9 +149,12 @@ def evaluate_identifier(*, directory, cubes: int = 200, recording=None, drake_tw
 def _recording_rows(identifier, recording, out, engines, seed, quiet, drake_twin):
     summaries, values = recording_summaries(recording)
     original = _draws(identifier, summaries, seed)
+    leakage = identifier.posterior.last_leakage
     original_rows, original_failed = _rows(values, original)
     info = {"source": str(recording.source), "cubes": len(values),
-            "original": {"failed": original_failed, "rows": original_rows}}
+            "original": {"failed": original_failed, "rows": original_rows,
+                         "leakage_mean": float(np.nanmean(leakage)),
+                         "leakage_max": float(np.nanmax(leakage))}}
     per_cube = {"recording_original": (values, original, [None] * len(values))}
     if not drake_twin:
         return info, per_cube
@@ -173,7 +179,9 @@ def _table(results: dict) -> str:
             sets.append(("recording's cubes simulated in Drake", results["recording"]["drake"]))
     for title, block in sets:
         count = block["rows"][0]["cubes"] if block["rows"] else 0
-        lines += [f"## {title} ({count} cubes, {block['failed']} failed)", "",
+        leak = (f"; draws outside the prior, clipped: mean {block['leakage_mean']:.3f}, "
+                f"max {block['leakage_max']:.3f}" if "leakage_mean" in block else "")
+        lines += [f"## {title} ({count} cubes, {block['failed']} failed{leak})", "",
                   "| factor | coverage 50 % [95 % CI] | coverage 90 % [95 % CI] | "
                   "error / range (mean ± se) | 90 % width / range | SBC p |",
                   "|---|---|---|---|---|---|"]

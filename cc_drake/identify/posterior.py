@@ -96,7 +96,12 @@ class Posterior:
 
     def sample(self, x, count: int = 1000, *, seed: int = 0) -> np.ndarray:
         """(M, count, 5) posterior draws of u for summaries ``x`` (M, F); NaN for rows
-        of x with NaN (a failed push)."""
+        of x with NaN (a failed push).
+
+        The flow's draws are not rejected outside the prior's support (for a summary
+        unlike the training set's, sbi's rejection sampling can accept none and never
+        end: seen on a 200-cube build); a draw outside [0, 1] is clipped to its edge, and
+        ``last_leakage`` (M,) holds the fraction of each cube's draws that were."""
         import torch
 
         torch.set_num_threads(1)
@@ -106,13 +111,16 @@ class Posterior:
                              f"{len(self.keep)} (another number of pushes?)")
         out = np.full((len(x), count, NUM_FACTORS), np.nan)
         good = np.all(np.isfinite(x), axis=1)
+        self.last_leakage = np.full(len(x), np.nan)
         if good.any():
             torch.manual_seed(int(seed))
             with _quiet(), torch.no_grad():
                 draws = self._direct().sample_batched(
                     (count,), x=torch.tensor(x[good][:, self.keep], dtype=torch.float32),
-                    show_progress_bars=False)
-            out[good] = np.moveaxis(draws.numpy().astype(np.float64), 0, 1)
+                    show_progress_bars=False, reject_outside_prior=False)
+            draws = np.moveaxis(draws.numpy().astype(np.float64), 0, 1)
+            self.last_leakage[good] = np.mean(np.any((draws < 0) | (draws > 1), axis=2), axis=1)
+            out[good] = np.clip(draws, 0.0, 1.0)
         return out
 
     def save(self, folder: Path) -> None:
