@@ -1,0 +1,10 @@
+pushes: 3
+design: random
+profile: default
+budget: 600
+seed: 0
+cem_plans: 3
+cem_iterations: 2
+cem_objects: 3
+estimator: nsf
+chunk: 50
