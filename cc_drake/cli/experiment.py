@@ -31,7 +31,10 @@ DESCRIPTION = (
 
 def add_options(parser: argparse.ArgumentParser) -> None:
     """The options shared by the subcommand and the experiments/rqN.py scripts."""
-    parser.add_argument("--planner", default="cem", help="cem (default) or ppo")
+    parser.add_argument("--planner", default="cem",
+                        help="cem (default) or ppo; or a control: random (as many uniform "
+                        "random plans as CEM's budget, the best reported and tested as "
+                        "CEM's) or ppo-frozen (PPO's episodes without any gradient step)")
     parser.add_argument("--factor", default=None,
                         help="run only this factor's cells (rq1-rq4; the main factor for rq4): "
                         "mass, size, lateral_friction, spinning_friction, gravity")

@@ -1,31 +1,44 @@
-"""The planner of an experiment config: CEM or PPO, each behind the runner's
-:class:`~cc_drake.experiment.protocol.Planner` interface."""
+"""The planner of an experiment config, behind the runner's
+:class:`~cc_drake.experiment.protocol.Planner` interface: CEM, PPO, and their controls,
+random search and PPO without updates."""
 
 from __future__ import annotations
 
 from cc_drake.experiment.cem_planner import CEMPlanner
 from cc_drake.experiment.protocol import Planner
+from cc_drake.experiment.random_planner import RandomPlanner
 
 __all__ = ["make_planner"]
 
 
 def make_planner(config) -> Planner:
     """The planner of an :class:`~cc_drake.experiment.config.ExperimentConfig`:
-    :class:`~cc_drake.experiment.cem_planner.CEMPlanner` on ``config.cem`` or
-    :class:`~cc_drake.experiment.ppo_planner.PPOExperimentPlanner` on ``config.ppo``.
+    :class:`~cc_drake.experiment.cem_planner.CEMPlanner` ("cem") or
+    :class:`~cc_drake.experiment.random_planner.RandomPlanner` ("random") on
+    ``config.cem``;
+    :class:`~cc_drake.experiment.ppo_planner.PPOExperimentPlanner` ("ppo") or
+    ``FrozenPPOExperimentPlanner`` ("ppo-frozen") on ``config.ppo``.
 
-    Raises ValueError for an unknown planner, or for "ppo" while its dependencies (torch,
-    stable-baselines3: the ``rl`` extra) are missing.
+    Raises ValueError for an unknown planner, or for a PPO planner while its dependencies
+    (torch, stable-baselines3: the ``rl`` extra) are missing.
     """
     if config.planner == "cem":
         return CEMPlanner(config.cem)
-    if config.planner != "ppo":
-        raise ValueError(f"planner {config.planner!r} is unknown; choose one of cem, ppo")
+    if config.planner == "random":
+        return RandomPlanner(config.cem)
+    if config.planner not in ("ppo", "ppo-frozen"):
+        raise ValueError(f"planner {config.planner!r} is unknown; choose one of cem, ppo, "
+                         "random, ppo-frozen")
     try:
-        from cc_drake.experiment.ppo_planner import PPOExperimentPlanner
+        from cc_drake.experiment.ppo_planner import (
+            FrozenPPOExperimentPlanner,
+            PPOExperimentPlanner,
+        )
     except ModuleNotFoundError as error:
         raise ValueError(
-            f"planner 'ppo' needs the module {error.name!r}: install the RL extras "
-            "(pip install 'cc-drake[rl]', torch CPU build first)"
+            f"planner {config.planner!r} needs the module {error.name!r}: install the RL "
+            "extras (pip install 'cc-drake[rl]', torch CPU build first)"
         ) from None
+    if config.planner == "ppo-frozen":
+        return FrozenPPOExperimentPlanner(config.ppo)
     return PPOExperimentPlanner(config.ppo)

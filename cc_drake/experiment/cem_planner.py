@@ -31,6 +31,10 @@ class CEMPlanner:
     """
 
     name = "cem"
+    state_key = "cem"
+    """The key of the search's state in ``checkpoint.json``."""
+    search_class = CEM
+    """What searches: :class:`~cc_drake.planners.CEM`, or a subclass with its interface."""
 
     def __init__(self, config: CEMConfig):
         self.base_config = config
@@ -43,10 +47,10 @@ class CEMPlanner:
     def _restore(self, state: Mapping[str, Any] | None, seed: int) -> CEM:
         config = self.config(seed)
         if state is None:
-            return CEM(config)
-        if "cem" not in state:
-            raise ValueError("its state has no 'cem' entry")
-        return CEM.from_state_dict(config, state["cem"])
+            return self.search_class(config)
+        if self.state_key not in state:
+            raise ValueError(f"its state has no {self.state_key!r} entry")
+        return self.search_class.from_state_dict(config, state[self.state_key])
 
     def check_state(self, state: Mapping[str, Any], *, seed: int) -> None:
         """ValueError unless ``state`` restores a CEM with this config and seed."""
@@ -88,12 +92,12 @@ class CEMPlanner:
                 sim_seconds=objective.last_sim_seconds,
                 score_seconds=objective.last_score_seconds,
             )
-            checkpoint.save({"cem": cem.state_dict()}, row)
+            checkpoint.save({self.state_key: cem.state_dict()}, row)
             if callback is not None:
                 callback(row)
         result = cem.result()
         if result.best_plan is None:
-            raise RuntimeError(f"{problem.cell}: CEM found no plan with a finite reward")
+            raise RuntimeError(f"{problem.cell}: {self.name} found no plan with a finite reward")
         return SearchOutcome(
             best_plan=result.best_plan,
             best_reward=result.best_reward,

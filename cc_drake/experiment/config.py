@@ -67,7 +67,11 @@ __all__ = [
     "resolve_config",
 ]
 
-PLANNERS: tuple[str, ...] = ("cem", "ppo")
+PLANNERS: tuple[str, ...] = ("cem", "ppo", "random", "ppo-frozen")
+PLANNER_SECTIONS: dict[str, str] = {"cem": "cem", "ppo": "ppo", "random": "cem",
+                                    "ppo-frozen": "ppo"}
+"""The config section each planner reads: the controls share their planner's settings
+(random search: CEM's budget; PPO without updates: all of PPO's)."""
 RESEARCH_QUESTIONS: tuple[str, ...] = ("rq1", "rq2", "rq3", "rq4", "rq5")
 PROFILES: tuple[str, ...] = ("quick", "default", "paper")
 
@@ -87,7 +91,9 @@ class ExperimentConfig:
 
     Attributes:
         rq: "rq1" .. "rq5".
-        planner: "cem" or "ppo" (``cem`` or ``ppo`` applies).
+        planner: "cem" or "ppo", or a control: "random" (uniform plans, CEM's budget:
+            ``cem`` applies) or "ppo-frozen" (PPO without updates: ``ppo`` applies);
+            see :data:`PLANNER_SECTIONS`.
         profile: the profile the config started from (informative).
         factor: run only this factor's cells (the main factor for rq4), or None for all.
         levels: rq2/rq3 only: run only these levels (0 is the full-range "F" cell), or
@@ -356,7 +362,9 @@ def run_differences(old: Mapping[str, Any], new: Mapping[str, Any],
     """:func:`config_differences` of two config dicts over what decides a run's results:
     the section of the planner that neither runs (``cem`` of a PPO run, ``ppo`` of a CEM
     run) and the keys ``ignore`` are left out."""
-    unused = [name for name in PLANNERS if name not in (old.get("planner"), new.get("planner"))]
+    used = {PLANNER_SECTIONS.get(old.get("planner"), old.get("planner")),
+            PLANNER_SECTIONS.get(new.get("planner"), new.get("planner"))}
+    unused = [name for name in set(PLANNER_SECTIONS.values()) if name not in used]
     drop = set(ignore) | set(unused)
     return config_differences({k: v for k, v in old.items() if k not in drop},
                               {k: v for k, v in new.items() if k not in drop})

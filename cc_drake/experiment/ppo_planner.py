@@ -14,6 +14,10 @@ batch episode), ``ppo_updates.csv`` (one row per update: advantage and policy
 statistics), ``policy.zip`` and ``ppo_summary.json``. Importing this module imports
 torch and stable-baselines3 (a missing one is a ModuleNotFoundError here, before any
 simulation).
+
+:class:`FrozenPPOExperimentPlanner` (``--planner ppo-frozen``) is the control without
+learning: the same config, episodes and files, but no gradient step
+(``PPOPlanner(frozen=True)``): every episode samples the initial policy.
 """
 
 from __future__ import annotations
@@ -32,7 +36,8 @@ from cc_drake.experiment.files import write_bytes_atomic, write_csv_atomic, writ
 from cc_drake.experiment.protocol import IterationRow, SearchOutcome, SearchProblem
 from cc_drake.planners.ppo import POLICY_NAME, PPOConfig, PPOPlanner, resume_fields
 
-__all__ = ["CURVE_NAME", "SUMMARY_NAME", "UPDATES_NAME", "PPOExperimentPlanner"]
+__all__ = ["CURVE_NAME", "SUMMARY_NAME", "UPDATES_NAME", "FrozenPPOExperimentPlanner",
+           "PPOExperimentPlanner"]
 
 SNAPSHOT_PATTERN = "ppo_state_{:06d}.pkl"
 CURVE_NAME = "learning_curve.csv"
@@ -66,6 +71,8 @@ class PPOExperimentPlanner:
     """
 
     name = "ppo"
+    frozen = False
+    """Whether the policy is never updated (:class:`FrozenPPOExperimentPlanner`)."""
 
     def __init__(self, config: PPOConfig):
         config.validate()
@@ -94,7 +101,7 @@ class PPOExperimentPlanner:
         from cc_drake.rl import CausalCuriosityEnv
 
         config = self.config(problem.seed)
-        planner = PPOPlanner(config)
+        planner = PPOPlanner(config, frozen=self.frozen)
         env = CausalCuriosityEnv(problem.engine, reward_fn=_ObjectiveReward(problem.objective),
                                  observation=config.observation)
         state = checkpoint.load()
@@ -113,7 +120,7 @@ class PPOExperimentPlanner:
         problem.objective.sim_seconds += env.sim_seconds  # env counts from its creation
         planner.save_policy(checkpoint.directory / POLICY_NAME)
         _write_summary(checkpoint.directory / SUMMARY_NAME, config, result,
-                       policy_seconds=time.perf_counter() - start)
+                       policy_seconds=time.perf_counter() - start, frozen=self.frozen)
         return SearchOutcome(
             best_plan=result.plan, best_reward=result.plan_reward,
             best_info={k: result.plan_info[k] for k in ("f1", "silhouette", "n_failed")},
@@ -145,6 +152,15 @@ class PPOExperimentPlanner:
         _write_curves(checkpoint.directory, planner)
         if callback is not None:
             callback(row)
+
+
+class FrozenPPOExperimentPlanner(PPOExperimentPlanner):
+    """PPO without updates: the episodes of :class:`PPOExperimentPlanner` (same config,
+    seed and budget) drawn from the initial policy, which no gradient step changes; the
+    reported plan is chosen the same way (``PPOConfig.report``)."""
+
+    name = "ppo-frozen"
+    frozen = True
 
 
 def _snapshot(state, checkpoint) -> bytes:
@@ -183,8 +199,10 @@ def _write_curves(directory: Path, planner) -> None:
                          [list(r.to_dict().values()) for r in planner.updates])
 
 
-def _write_summary(path: Path, config: PPOConfig, result, *, policy_seconds: float) -> None:
+def _write_summary(path: Path, config: PPOConfig, result, *, policy_seconds: float,
+                   frozen: bool) -> None:
     write_json_atomic(path, {
+        "frozen": frozen,
         "reported_plan": result.plan.tolist(),
         "reported_source": result.plan_source,
         "reported_iteration": result.plan_iteration,

@@ -11,6 +11,12 @@ objects) only: the deterministic policy's plan (``report="policy"``) or the best
 and every training episode's plan (``report="best"``), exactly as CEM reports the best
 plan it evaluated.
 
+Without updates (``PPOPlanner(config, frozen=True)``, the control ``--planner
+ppo-frozen``): the same episodes are collected and recorded, but SB3's ``train`` (the
+gradient steps) is skipped, so every episode samples the initial policy. Training draws
+no torch random numbers, so the frozen planner's episodes use the same noise as the
+learning one's: its first update's episodes equal the learning planner's, bitwise.
+
 Determinism: SB3's ``seed=`` and ``torch.set_num_threads(1)``; the same config and
 environment give bitwise the same curve, weights and plans (tested). Resuming: a
 :meth:`PPOPlanner.snapshot` holds the SB3 model (``model.save``: weights, Adam state,
@@ -214,6 +220,13 @@ def _policy_statistics(model, observations: np.ndarray) -> dict[str, float]:
             "mean_max": float(np.abs(mean).max())}
 
 
+class _FrozenPPO(PPO):
+    """SB3's PPO without its update: rollouts are collected, the policy never moves."""
+
+    def train(self) -> None:
+        """No gradient step (the control of a search without learning)."""
+
+
 class _Recorder(BaseCallback):
     """Records each finished episode and each update; times collection against updates."""
 
@@ -284,9 +297,13 @@ class PPOPlanner:
     count are left as they were.
     """
 
-    def __init__(self, config: PPOConfig | None = None):
+    def __init__(self, config: PPOConfig | None = None, *, frozen: bool = False):
         self.config = PPOConfig() if config is None else config
         self.config.validate()
+        if not isinstance(frozen, bool):
+            raise ValueError(f"PPOPlanner: frozen must be True or False, got {frozen!r}")
+        self.frozen = frozen
+        self._model_class = _FrozenPPO if frozen else PPO
         self.model = None
         self.history: list[PPOIterationRecord] = []
         self.updates: list[PPOUpdateRecord] = []
@@ -334,7 +351,7 @@ class PPOPlanner:
                              f"(observation={self.config.observation!r})")
         with self._GlobalState():
             if snapshot is None:
-                self.model = PPO("MlpPolicy", env, **self.config.sb3_kwargs())
+                self.model = self._model_class("MlpPolicy", env, **self.config.sb3_kwargs())
             else:
                 self._Restore(env, pickle.loads(snapshot))
 
@@ -362,6 +379,7 @@ class PPOPlanner:
         plan, reward, info, iteration = self._best
         payload = {
             "version": _CHECKPOINT_VERSION, "config": dataclasses.asdict(self.config),
+            "frozen": self.frozen,
             "iteration": self.iteration, "model": buffer.getvalue(), "rng": self._rng,
             "history": [record.to_dict() for record in self.history],
             "updates": [record.to_dict() for record in self.updates],
@@ -373,12 +391,16 @@ class PPOPlanner:
         config, written = resume_fields(self.config), resume_fields(payload.get("config"))
         if payload.get("version") != _CHECKPOINT_VERSION or written != config:
             raise ValueError(f"PPO snapshot written with config {written}, not {config}")
+        if payload.get("frozen", False) != self.frozen:
+            raise ValueError(f"PPO snapshot of a planner with frozen={payload.get('frozen')}, "
+                             f"not {self.frozen}")
         if payload["iteration"] > self.config.n_iterations:
             raise ValueError(f"PPO snapshot at iteration {payload['iteration']}, beyond "
                              f"n_iterations = {self.config.n_iterations}")
         # load() re-seeds the generators (SB3's _setup_model) and resets the env: both
         # then are exactly as after the snapshot's update, when the env had just reset.
-        self.model = PPO.load(io.BytesIO(payload["model"]), env=env, device="cpu")
+        self.model = self._model_class.load(io.BytesIO(payload["model"]), env=env,
+                                            device="cpu")
         _restore_rng(payload["rng"])
         self.history = [PPOIterationRecord(**record) for record in payload["history"]]
         self.updates = [PPOUpdateRecord(**record) for record in payload["updates"]]

@@ -231,12 +231,12 @@ from the group colours; CEM folders come first in ``cc-drake report``)."""
 def _PlansPerIteration(config: Mapping[str, Any]) -> tuple[str, Any]:
     """(its key, the plans or batch episodes one iteration evaluates, unchecked)."""
     planner = config.get("planner")
-    if planner == "cem":
+    if planner in ("cem", "random"):  # random search: CEM's budget (--planner random)
         section = "cem" if "cem" in config else "search"
         return f"{section}.n_plans", (config.get(section) or {}).get("n_plans")
-    if planner == "ppo":
+    if planner in ("ppo", "ppo-frozen"):  # PPO, with or without updates
         return "ppo.episodes_per_update", (config.get("ppo") or {}).get("episodes_per_update")
-    raise ValueError(f"config: planner {planner!r} is neither cem nor ppo")
+    raise ValueError(f"config: planner {planner!r} is none of cem, ppo, random, ppo-frozen")
 
 
 def episodes_per_iteration(config: Mapping[str, Any]) -> int:
@@ -319,7 +319,7 @@ def search_curve(run: SeedRun, config: Mapping[str, Any], *, label: str,
         return None
     planner, plans = str(config["planner"]), _PlansPerIteration(config)[1]
     per_iteration = (
-        f"best of the iteration's {plans} plans" if planner == "cem" else
+        f"best of the iteration's {plans} plans" if planner in ("cem", "random") else
         f"best of the update's {plans} batch episodes (actions sampled from the policy "
         "in training)")
     return SearchCurve(

@@ -111,7 +111,7 @@ def test_a_missing_config_file_is_a_clear_error(tmp_path):
         ({"rq": "rq1", "factor": "colour"}, "unknown factor 'colour'"),
         ({"rq": "rq5", "factor": "mass"}, "rq5: factor is invalid"),
         ({"rq": "rq1", "profile": "huge"}, "profile 'huge' is unknown"),
-        ({"rq": "rq1", "planner": "random"}, "planner 'random' is unknown"),
+        ({"rq": "rq1", "planner": "grid"}, "planner 'grid' is unknown"),
         ({"rq": "rq1", "seeds": 0}, "seeds 0 is invalid"),
         ({"rq": "rq1", "n_plans": 1}, "n_plans must be >= 2"),
         ({"rq": "rq1", "objects": 1}, "at least 3 objects"),
