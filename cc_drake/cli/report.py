@@ -7,7 +7,8 @@ Example::
 One section per research question found (RQ1 ... RQ5): a line per folder with its
 config (planner, profile, seeds, budget, objects), the paper's tables regenerated from
 the folders' results (``results.json``, or the cells' ``test_scores.json``; never
-``table.md``), the CEM and PPO folders of the question side by side as column groups,
+``table.md``) with a 95 % interval for every entry and statistic
+(:mod:`cc_drake.experiment.intervals`), the CEM and PPO folders of the question side by side as column groups,
 and links to the folders' ``plots/**/*.png`` relative to the page's folder. Folders are
 never pooled: a planner given in two folders of one question gets two column groups,
 labelled by folder.
@@ -130,7 +131,7 @@ def _section(rq: str, results: Sequence[Any], out_dir: Path, curves_dir: Path | 
                 for index, result in enumerate(results)]
     columns = []
     for result, suffix in zip(results, suffixes, strict=True):
-        columns += columns_by_planner(result.summary(), suffix=suffix)
+        columns += columns_by_planner(result.summary(), suffix=suffix, intervals=True)
     tables = render_tables(rq, columns)
     demoted = "\n".join("#" + line if line.startswith("#") else line
                         for line in tables.splitlines())
@@ -145,9 +146,10 @@ def _section(rq: str, results: Sequence[Any], out_dir: Path, curves_dir: Path | 
 
 
 def _budget(config: dict[str, Any]) -> str:
-    if config.get("planner") == "ppo":
+    if config.get("planner") in ("ppo", "ppo-frozen"):
         ppo = config.get("ppo") or {}
-        return f"{ppo.get('n_iterations', '?')} PPO iterations"
+        frozen = " without updates" if config.get("planner") == "ppo-frozen" else ""
+        return f"{ppo.get('n_iterations', '?')} PPO iterations{frozen}"
     cem = config.get("cem") or config.get("search") or {}
     return f"{cem.get('n_plans', '?')} plans × {cem.get('n_iterations', '?')} iterations"
 

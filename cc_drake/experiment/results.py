@@ -232,11 +232,22 @@ def _ranges(cell: str, scenario) -> dict[str, Any]:
     return entry
 
 
+def _seed_values(group: Sequence[Mapping[str, Any]], scenario) -> dict[str, Any]:
+    """The per-seed values behind a summary row, for the intervals of
+    :mod:`cc_drake.experiment.intervals` (not written to summary.csv): F1 and clustering
+    score per seed, and the test set's group sizes (None without the scenario)."""
+    return {"f1_values": [row["f1"] for row in group],
+            "clust_values": [row["silhouette"] for row in group],
+            "test_counts": None if scenario is None else list(scenario.objects.test)}
+
+
 def summarize(rows: Sequence[Mapping[str, Any]], *,
               scenarios: Mapping[str, Any] | None = None) -> list[dict[str, Any]]:
     """Per cell and planner (first-seen order): mean ± std of F1, clustering score and
     reward over its seeds, the paper's F1 and clustering score for the row's planner
-    (None when the paper has none), the seed counts and the ranges (SUMMARY_COLUMNS).
+    (None when the paper has none), the seed counts and the ranges (SUMMARY_COLUMNS);
+    besides, the per-seed values ``f1_values``, ``clust_values`` and the test set's
+    ``test_counts`` (for intervals; not in summary.csv).
     ``scenarios``: cell -> scenario (:func:`cell_scenarios`) for the ranges."""
     cells: dict[tuple[str, str], list[dict[str, Any]]] = {}
     for row in rows:
@@ -256,6 +267,7 @@ def summarize(rows: Sequence[Mapping[str, Any]], *,
             "n_degenerate": _count(group, "degenerate", lambda value: value is not None),
             "n_failed_seeds": _count(group, "n_failed", lambda value: bool(value)),
             **_ranges(cell, (scenarios or {}).get(cell)),
+            **_seed_values(group, (scenarios or {}).get(cell)),
         })
     return summary
 

@@ -15,7 +15,11 @@ One Markdown page per research question, rows and columns in the paper's order:
 A table has one column group (:class:`Column`) per planner or results folder: F1,
 clustering score and "seeds (degenerate/failed)". An entry reads
 ``0.98 ± 0.03 (paper 1.00)``: mean ± std over the cell's seeds (ddof 0), the paper's
-value for that planner; "—" for a cell not run. The F row of RQ2/RQ3 is the cell
+value for that planner; "—" for a cell not run. A column with ``intervals`` (``cc-drake
+report``'s) adds the 95 % interval of each entry and statistic,
+``0.98 ± 0.03 [0.93, 1.00] (paper 1.00)``, made as :mod:`cc_drake.experiment.intervals`
+says (F1: Clopper-Pearson on the cubes assigned right; clustering score: Student-t over
+seeds; the statistics over factors: a bootstrap over seeds). The F row of RQ2/RQ3 is the cell
 ``rq1/F`` of the run (level 0 of every chain), else a legacy ``rq2/F/L/0``,
 ``rq2/F/R/0`` or ``rq3/F/0``. Cells the layout has no place for are listed in a last
 table, so nothing in a summary goes unshown.
@@ -30,6 +34,12 @@ from typing import Any
 
 import numpy as np
 
+from cc_drake.experiment.intervals import (
+    Interval,
+    bootstrap_over_seeds,
+    f1_interval,
+    mean_interval,
+)
 from cc_drake.experiment.paper import (
     FACTOR_LABELS,
     FACTOR_SHORT_LABELS,
@@ -49,7 +59,7 @@ __all__ = [
 ]
 
 FACTORS: tuple[str, ...] = tuple(FACTOR_LABELS)
-PLANNER_ORDER: tuple[str, ...] = ("cem", "ppo")
+PLANNER_ORDER: tuple[str, ...] = ("cem", "ppo", "random", "ppo-frozen")
 RQ2_TABLE_LEVEL = 6
 RQ3_TABLE_LEVEL = 4
 TITLES: dict[str, str] = {
@@ -67,21 +77,45 @@ Row = Mapping[str, Any]
 @dataclass(frozen=True)
 class Column:
     """One column group: its label ("CEM", or "CEM (folder)" when a planner comes from
-    several folders), its planner (for the paper's values) and its summary rows by cell."""
+    several folders), its planner (for the paper's values), its summary rows by cell, and
+    whether its entries show their 95 % intervals (the rows' per-seed values)."""
 
     label: str
     planner: str
     rows: Mapping[str, Row]
+    intervals: bool = False
 
 
-def columns_by_planner(summary: Sequence[Row], *, suffix: str = "") -> list[Column]:
-    """One column per planner of the summary, CEM then PPO then others; labels are the
-    planner in capitals followed by ``suffix``."""
+def columns_by_planner(summary: Sequence[Row], *, suffix: str = "",
+                       intervals: bool = False) -> list[Column]:
+    """One column per planner of the summary, CEM then PPO then the controls; labels are
+    the planner in capitals followed by ``suffix``; ``intervals``: see :class:`Column`."""
     planners = list(dict.fromkeys(row["planner"] for row in summary))
     planners.sort(key=lambda p: PLANNER_ORDER.index(p) if p in PLANNER_ORDER else len(PLANNER_ORDER))
     return [Column(label=f"{planner.upper()}{suffix}", planner=planner,
-                   rows={row["cell"]: row for row in summary if row["planner"] == planner})
+                   rows={row["cell"]: row for row in summary if row["planner"] == planner},
+                   intervals=intervals)
             for planner in planners]
+
+
+def entry_interval(row: Row, which: str) -> Interval | None:
+    """The 95 % interval of a summary row's F1 (``which="f1"``) or clustering score
+    (``"clust"``), or None when the row has no per-seed values (e.g. a hand-made row).
+    F1: Clopper-Pearson on the test cubes assigned right when the row knows the test
+    set's group sizes, else Student-t over seeds; clustering score: Student-t."""
+    values = row.get("f1_values" if which == "f1" else "clust_values")
+    if not values:
+        return None
+    values = [math.nan if v is None else float(v) for v in values]
+    if not all(math.isfinite(v) for v in values):
+        return None
+    counts = row.get("test_counts")
+    if which == "f1" and counts:
+        try:
+            return f1_interval(values, int(counts[0]), int(counts[1]))
+        except ValueError as error:
+            raise ValueError(f"{row.get('cell')} ({row.get('planner')}): {error}") from None
+    return mean_interval(values, bounds=(0.0, 1.0) if which == "f1" else (-1.0, 1.0))
 
 
 def mean_std_over_factors(values: Sequence[float]) -> tuple[float, float]:
@@ -136,14 +170,19 @@ def _paper_text(value: float | None, digits: int) -> str:
     return "(paper —)" if value is None else f"(paper {value:.{digits}f})"
 
 
-def _entry(row: Row | None, which: str, planner: str, cell: str) -> str:
+def _entry(row: Row | None, which: str, planner: str, cell: str,
+           intervals: bool = False) -> str:
     """"0.98 ± 0.03 (paper 1.00)": F1 with 2 decimals, the clustering score with 3;
-    "— (paper 1.00)" for a cell not run."""
+    "— (paper 1.00)" for a cell not run; with ``intervals`` the 95 % interval after the
+    std (``[—]`` for one seed of a clustering score)."""
     index, key, digits = (0, "f1", 2) if which == "f1" else (1, "clust", 3)
     if row is None:
         paper = paper_values(cell, planner)[index]
         return "—" if paper is None else f"— {_paper_text(paper, digits)}"
     text = f"{row[f'{key}_mean']:.{digits}f} ± {row[f'{key}_std']:.{digits}f}"
+    interval = entry_interval(row, which) if intervals else None
+    if interval is not None:
+        text += f" {interval.text(digits)}"
     return f"{text} {_paper_text(row[f'paper_{key}'], digits)}"
 
 
@@ -193,8 +232,9 @@ def _score_table(labels: Sequence[str], lines: Sequence[_Line], columns: Sequenc
     for line in lines:
         cells = [*line.labels, _range(line.reference, line.picks)]
         for column, pick in zip(columns, line.picks, strict=True):
-            cells += [_entry(pick, "f1", column.planner, line.reference),
-                      _entry(pick, "clust", column.planner, line.reference), _seeds(pick)]
+            cells += [_entry(pick, "f1", column.planner, line.reference, column.intervals),
+                      _entry(pick, "clust", column.planner, line.reference, column.intervals),
+                      _seeds(pick)]
         body.append(cells)
     return _markdown(header, [*body, *extra])
 
@@ -229,7 +269,20 @@ def _caption(rq: str, columns: Sequence[Column]) -> str:
         "episodes (\"?\": the folder does not say). Range: the two groups' ranges as the "
         "paper writes them: ours, from the cells' scenario.yaml (the paper's in brackets "
         "where they differ), or the paper's where we have none.\n\n"
+        + (_INTERVAL_NOTE if any(column.intervals for column in columns) else "")
     )
+
+
+_INTERVAL_NOTE = (
+    "In brackets after the std: the 95 % interval. F1: the exact Clopper-Pearson "
+    "interval of the share of test cubes assigned to their true group, pooled over the "
+    "cell's seeds (each seed's misassigned cubes recovered from its F1 and the test "
+    "set's group sizes; a degenerate seed counts every cube wrong); for equal groups "
+    "with errors split evenly F1 equals that share. Clustering score: the Student-t "
+    "interval of the mean over seeds, clipped to [−1, 1] (\"[—]\": one seed). The "
+    "statistics over factors: a percentile bootstrap over seeds (10 000 resamples, each "
+    "cell's seeds resampled independently); a cell of one seed adds no spread to it.\n\n"
+)
 
 
 def _rq1(columns: Sequence[Column]) -> tuple[str, set[str]]:
@@ -250,7 +303,52 @@ def _factor_mean_text(column: Column) -> str:
         return f"{values[0]:.3f} (1 factor: no std) {paper_text}"
     mean, std = mean_std_over_factors(values)
     over = "" if len(values) == len(FACTORS) else f" over {len(values)} factors"
-    return f"{mean:.3f} ± {std:.3f}{over} {paper_text}"
+    interval = _over_factors_interval(column) if column.intervals else None
+    bracket = "" if interval is None else f" {interval.text(3)}"
+    return f"{mean:.3f} ± {std:.3f}{bracket}{over} {paper_text}"
+
+
+def _seed_values(row: Row) -> list[float] | None:
+    values = row.get("clust_values")
+    if not values or any(v is None or not math.isfinite(float(v)) for v in values):
+        return None
+    return [float(v) for v in values]
+
+
+def _over_factors_interval(column: Column) -> Interval | None:
+    """The bootstrap interval of the mean over factors of the cells' clustering scores."""
+    cells = {f: _seed_values(column.rows[f"rq1/{f}"]) for f in FACTORS
+             if f"rq1/{f}" in column.rows}
+    if not cells or any(values is None for values in cells.values()):
+        return None
+    return bootstrap_over_seeds(cells, lambda means: float(np.mean(list(means.values()))))
+
+
+def change_interval(column: Column, rq: str, cell_of: Callable[[str], str]) -> Interval | None:
+    """The mean relative change of S from F over factors (:func:`mean_relative_change`)
+    with its bootstrap-over-seeds interval, or None without per-seed values or factors."""
+    cells: dict[str, list[float]] = {}
+    for factor in FACTORS:
+        f_cell = _f_cell(column, rq, factor)
+        if f_cell is None or cell_of(factor) not in column.rows:
+            continue
+        base, changed = _seed_values(column.rows[f_cell]), _seed_values(
+            column.rows[cell_of(factor)])
+        if base is None or changed is None:
+            return None
+        cells[f"F {factor}"], cells[f"level {factor}"] = base, changed
+    if not cells:
+        return None
+
+    def statistic(means: Mapping[str, float]) -> float | None:
+        factors = [key.removeprefix("F ") for key in means if key.startswith("F ")]
+        return mean_relative_change({f: means[f"F {f}"] for f in factors},
+                                    {f: means[f"level {f}"] for f in factors})[0]
+
+    try:
+        return bootstrap_over_seeds(cells, statistic)
+    except ValueError:  # no factor with S_F > 0
+        return None
 
 
 def _placed(lines: Sequence[_Line]) -> set[str]:
@@ -271,10 +369,14 @@ def _change_text(column: Column, rq: str, cell_of: Callable[[str], str],
             changed[factor] = column.rows[cell_of(factor)]["clust_mean"]
     percent, used, left_out = mean_relative_change(base, changed)
     paper_text = "" if paper is None else f" (paper {paper:+.1f} %)"
+    interval = change_interval(column, rq, cell_of) if column.intervals else None
     if percent is None:
         text = "—"
     else:
-        text = f"{percent:+.1f} % over {len(used)} factor{'s' if len(used) != 1 else ''}"
+        bracket = ("" if interval is None or interval.low is None else
+                   f" [{interval.low:+.1f}, {interval.high:+.1f}]")
+        text = (f"{percent:+.1f} %{bracket} over {len(used)} "
+                f"factor{'s' if len(used) != 1 else ''}")
     if left_out:
         text += f"; left out (S_F ≤ 0): {', '.join(left_out)}"
     return text + paper_text
@@ -375,7 +477,8 @@ def _rq4(columns: Sequence[Column]) -> tuple[str, set[str]]:
             in_paper = secondary in paper.get("cem_f1", {}).get(main, {})
             if row is None and not in_paper:
                 return ""  # the paper's blanks: the diagonal and the mass/gravity pairs
-            return _seeds(row) if which == "seeds" else _entry(row, which, column.planner, cell)
+            return _seeds(row) if which == "seeds" else _entry(row, which, column.planner, cell,
+                                                                 column.intervals)
 
         tables = numbers.get(column.planner)
         for which, name, number in (("f1", "F1", tables and tables[0]),

@@ -42,13 +42,19 @@ def test_cem_and_ppo_folders_of_rq1_are_merged_side_by_side(tmp_path, rq1_folder
         "| causal factor |  | range | CEM F1 | CEM clustering score | "
         "CEM seeds (degenerate/failed) | PPO F1 | PPO clustering score | "
         "PPO seeds (degenerate/failed) |")
+    # Intervals, by hand. F1 1.0 and 0.9 on 10 + 10 test cubes: 20 and 18 right (0.9 is
+    # TP 9, FP 1), 38 of 40: Clopper-Pearson [0.83, 0.99]. S 0.95, 0.85: mean 0.9, sd
+    # 0.0707, t(0.975, 1) = 12.71: 0.9 ± 0.635, clipped to 1.
     assert line_of(page, "| Mass |") == (
-        "| Mass | F | [0.01,0.1733][0.3367,0.5] | 0.95 ± 0.05 (paper 1.00) | "
-        "0.900 ± 0.050 (paper 0.909) | 2 (1/0) | 0.95 ± 0.05 (paper 1.00) | "
-        "0.850 ± 0.050 (paper 0.836) | 2 (1/0) |")
+        "| Mass | F | [0.01,0.1733][0.3367,0.5] | 0.95 ± 0.05 [0.83, 0.99] (paper 1.00) | "
+        "0.900 ± 0.050 [0.265, 1.000] (paper 0.909) | 2 (1/0) | 0.95 ± 0.05 [0.83, 0.99] "
+        "(paper 1.00) | 0.850 ± 0.050 [0.215, 1.000] (paper 0.836) | 2 (1/0) |")
+    # Mean over 5 factors, each cell's seeds ±0.05 from its mean: a resample moves it by
+    # 0.01 (Binomial(10, 1/2) - 5); P(<= -3) = 5.5 %, P(<= -4) = 1.1 %: [0.670, 0.730].
     assert line_of(page, "| mean ± std over factors |") == (
-        "| mean ± std over factors |  |  |  | 0.700 ± 0.158 (paper 0.896 ± 0.038) |  |  | "
-        "0.650 ± 0.158 (paper 0.873 ± 0.045) |  |")
+        "| mean ± std over factors |  |  |  | 0.700 ± 0.158 [0.670, 0.730] (paper 0.896 ± "
+        "0.038) |  |  | 0.650 ± 0.158 [0.620, 0.680] (paper 0.873 ± 0.045) |  |")
+    assert "In brackets after the std: the 95 % interval." in page
     folders = ["- `rq1_cem`: CEM, profile quick, seeds 0..1 (2), budget 2 plans × 3 "
                "iterations, objects fit 2+2, eval 2+2, test 2+2, 10 finished cell × seed "
                "in 5 cells", "- `rq1_ppo`: PPO, profile quick, seeds 0..1 (2), budget 6 PPO "
@@ -68,7 +74,10 @@ def test_one_section_per_research_question_in_order(tmp_path, rq1_folders):
     sections = ["## RQ1, full range", "## RQ2, granularity", "### Every level run",
                 "### Change of the clustering score from F"]
     assert positions(page, sections) == sorted(positions(page, sections))
-    assert "| L | 6 | +10.0 % over 1 factor (paper +5.6 %) |" in page
+    # F seeds 0.85, 0.75; L6 seeds 0.93, 0.83. The extreme resamples (F 0.85 with L6
+    # 0.83; F 0.75 with L6 0.93) each have probability 1/16 > 2.5 %: the interval is
+    # [(0.83 - 0.85) / 0.85, (0.93 - 0.75) / 0.75] = [-2.4 %, +24.0 %].
+    assert "| L | 6 | +10.0 % [-2.4, +24.0] over 1 factor (paper +5.6 %) |" in page
 
 
 def test_two_folders_of_one_planner_stay_apart(tmp_path, rq1_folders):
@@ -78,8 +87,8 @@ def test_two_folders_of_one_planner_stay_apart(tmp_path, rq1_folders):
     header = line_of(page, "| causal factor")
     assert "| CEM (rq1_cem) F1 |" in header and "| CEM (rq1_cem_4ms) F1 |" in header
     assert line_of(page, "| Mass |").endswith(
-        "| 0.900 ± 0.050 (paper 0.909) | 2 (1/0) | 0.95 ± 0.05 (paper 1.00) | "
-        "0.450 ± 0.050 (paper 0.909) | 2 (1/0) |")
+        "| 0.900 ± 0.050 [0.265, 1.000] (paper 0.909) | 2 (1/0) | 0.95 ± 0.05 [0.83, 0.99] "
+        "(paper 1.00) | 0.450 ± 0.050 [-0.185, 1.000] (paper 0.909) | 2 (1/0) |")
 
 
 def test_bad_folders_are_exit_code_2_naming_the_path(tmp_path, rq1_folders, capsys):
