@@ -11,7 +11,8 @@ import argparse
 import importlib
 import sys
 
-_COMMANDS = ("experiment", "bench", "dag", "diagram", "replay", "fidelity", "estimate", "report")
+_COMMANDS = ("experiment", "bench", "dag", "diagram", "replay", "fidelity", "estimate", "report",
+             "paper")
 
 
 def build_parser() -> argparse.ArgumentParser:
