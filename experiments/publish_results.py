@@ -7,7 +7,8 @@ A results folder of ``cc-drake experiment`` holds large arrays (test trajectorie
 checkpoints, PPO snapshots) beside the few files a reader of the docs needs. This keeps
 those: the folder's config.yaml, versions.json, results.*, summary.csv, table.md; per
 cell and seed scenario.yaml, iterations.csv, test_scores.json, best_plan.npy (and PPO's
-learning_curve.csv, ppo_updates.csv); the plots' xy_paths.png and search_curve.png.
+learning_curve.csv, ppo_updates.csv, ppo_summary.json; the paper's recipe's scores,
+rescored_original.json, of experiments/rescore_original.py); the plots' xy_paths.png and search_curve.png.
 ``cc-drake report`` reads the copy as it reads the original (the tables are rebuilt from
 test_scores.json). An existing copy is replaced.
 """
@@ -22,7 +23,8 @@ from pathlib import Path
 TOP_FILES = ("config.yaml", "versions.json", "results.json", "results.csv", "summary.csv",
              "table.md")
 SEED_FILES = ("scenario.yaml", "iterations.csv", "test_scores.json", "best_plan.npy",
-              "learning_curve.csv", "ppo_updates.csv")
+              "learning_curve.csv", "ppo_updates.csv", "ppo_summary.json",
+              "rescored_original.json")
 PLOT_FILES = ("xy_paths.png", "search_curve.png")
 
 

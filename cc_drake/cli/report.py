@@ -8,8 +8,9 @@ One section per research question found (RQ1 ... RQ5): a line per folder with it
 config (planner, profile, seeds, budget, objects), the paper's tables regenerated from
 the folders' results (``results.json``, or the cells' ``test_scores.json``; never
 ``table.md``) with a 95 % interval for every entry and statistic
-(:mod:`cc_drake.experiment.intervals`), a last section testing the paper's conclusions
-on them (:mod:`cc_drake.experiment.conclusions`), the CEM and PPO folders of the question side by side as column groups,
+(:mod:`cc_drake.experiment.intervals`), the paper's recipe beside our clustering score
+where the seeds were rescored with it (:mod:`cc_drake.experiment.rescore`), a last
+section testing the paper's conclusions on them (:mod:`cc_drake.experiment.conclusions`), the CEM and PPO folders of the question side by side as column groups,
 and links to the folders' ``plots/**/*.png`` relative to the page's folder. Folders are
 never pooled: a planner given in two folders of one question gets two column groups,
 labelled by folder.
@@ -99,12 +100,14 @@ def report_markdown(folders: Sequence[str | os.PathLike], *, out_dir: str | os.P
                          None if curves_dir is None else Path(curves_dir) / rq)
                 for rq in sorted(by_rq)]
     from cc_drake.experiment.conclusions import conclusions_markdown
+    from cc_drake.experiment.rescore import like_with_like_markdown
 
+    like = like_with_like_markdown(read)
     return (
         "# Causal Curiosity on Drake: results\n\n"
         f"{len(read)} results folder(s); every table regenerated from their results by "
         "`cc-drake report`, the paper's value beside ours.\n\n" + "\n".join(sections)
-        + "\n" + conclusions_markdown(read)
+        + "\n" + (like + "\n" if like else "") + conclusions_markdown(read)
     )
 
 
