@@ -151,7 +151,7 @@ def test_a_killed_run_resumes_to_the_uninterrupted_result(tiny_run, tmp_path):
     [
         (["--factor", "colour"], "unknown factor 'colour'"),
         (["--profile", "huge"], "profile 'huge' is unknown"),
-        (["--planner", "random"], "planner 'random' is unknown"),
+        (["--planner", "grid"], "planner 'grid' is unknown"),
         (["--workers", "0"], "workers 0 is invalid"),
         (["--backend", "gpu"], "backend 'gpu' is unknown"),
     ],
