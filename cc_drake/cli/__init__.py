@@ -19,8 +19,8 @@ import signal
 import sys
 from collections.abc import Callable
 
-_COMMANDS = ("experiment", "bench", "dag", "diagram", "replay", "fidelity", "estimate", "identify",
-             "report", "verify")
+_COMMANDS = ("experiment", "paper", "bench", "dag", "diagram", "replay", "fidelity", "estimate",
+             "identify", "report", "verify")
 
 
 def build_parser() -> argparse.ArgumentParser:
