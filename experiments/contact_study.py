@@ -27,6 +27,8 @@ VARIANTS = {
     "4 ms, spheres 1500 N/m (default)": dict(step=0.004),
     "4 ms, spheres 1500 N/m, lower-link stage copies only": dict(step=0.004,
                                                                  finger_stage="lower"),
+    "4 ms, spheres 1500 N/m, no finger-stage copies (cost only: fingers pass the table)": dict(
+        step=0.004, finger_stage="none"),
 }
 
 

@@ -23,7 +23,7 @@ BEFORE = Path(__file__).resolve().parent.parent / "docs" / "fidelity" / "before_
 
 
 def main(argv: list[str] | None = None) -> int:
-    from cc_drake.bench import time_episodes_ms, run_original_comparison
+    from cc_drake.bench import run_original_comparison, time_episodes_ms
     from cc_drake.experiment.config import load_config
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
