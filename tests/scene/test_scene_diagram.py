@@ -12,8 +12,8 @@ from pydrake.visualization import AddDefaultVisualization
 from cc_drake import Factors
 from cc_drake.episode import START_POSITIONS
 from cc_drake.scene import SceneConfig, add_cube_scene, start_height
-from cc_drake.scene.friction import spinning_pairs
 from cc_drake.scene.diagram import CUBE_FACE_PROUD
+from cc_drake.scene.friction import spinning_pairs
 
 OBSTACLE = """<?xml version="1.0"?>
 <sdf version="1.9">
