@@ -54,7 +54,7 @@ from cc_drake.checks import is_int
 from cc_drake.planners.cem_config import CEMConfig
 from cc_drake.planners.ppo_config import PPO_PRESETS, PPOConfig
 from cc_drake.scenarios.model import ObjectCounts
-from cc_drake.scene.config import SceneConfig
+from cc_drake.scene.config import SceneConfig, check_plant_config
 from cc_drake.scoring.config import ScorerConfig
 
 __all__ = [
@@ -181,55 +181,6 @@ class ExperimentConfig:
         import yaml
 
         return yaml.safe_load(self.to_yaml())
-
-
-DRAKE_CHOICES = {
-    "contact_model": ("point", "hydroelastic", "hydroelastic_with_fallback"),
-    "discrete_contact_approximation": ("", "tamsi", "sap", "similar", "lagged"),
-    "contact_surface_representation": ("triangle", "polygon"),
-}
-"""The values Drake 1.51 accepts for the plant's string settings (shown in the error)."""
-_POSITIVE = ("penetration_allowance", "stiction_tolerance")
-
-
-def check_plant_config(plant, *, where: str = "plant") -> None:
-    """ValueError naming the first setting of a ``MultibodyPlantConfig`` that Drake would
-    refuse, before anything is built or written.
-
-    Numbers are checked here first (Drake aborts the process on a non-positive
-    ``stiction_tolerance`` or a negative ``sap_near_rigid_threshold``); then an empty
-    plant is built with the config (Drake's own ``AddMultibodyPlant``, a millisecond),
-    which refuses an unknown ``contact_model``, ``discrete_contact_approximation`` or
-    ``contact_surface_representation``.
-
-    >>> from pydrake.multibody.plant import MultibodyPlantConfig
-    >>> check_plant_config(MultibodyPlantConfig(time_step=0.002, contact_model="pint"))
-    Traceback (most recent call last):
-    ...
-    ValueError: plant.contact_model = 'pint' is unknown to Drake; choose one of 'point', 'hydroelastic', 'hydroelastic_with_fallback'
-    """
-    from pydrake.multibody.plant import AddMultibodyPlant
-    from pydrake.systems.framework import DiagramBuilder
-
-    for name in _POSITIVE:
-        value = getattr(plant, name)
-        _require(isinstance(value, int | float) and math.isfinite(value) and value > 0,
-                 f"{where}.{name} = {value!r} is invalid: must be a number > 0")
-    value = plant.sap_near_rigid_threshold
-    _require(isinstance(value, int | float) and math.isfinite(value) and value >= 0,
-             f"{where}.sap_near_rigid_threshold = {value!r} is invalid: must be a number >= 0")
-    value = plant.time_step
-    _require(isinstance(value, int | float) and math.isfinite(value) and value >= 0,
-             f"{where}.time_step = {value!r} is invalid: must be a number >= 0")
-    for name, choices in DRAKE_CHOICES.items():
-        value = getattr(plant, name)
-        _require(value in choices, f"{where}.{name} = {value!r} is unknown to Drake; "
-                 f"choose one of {', '.join(map(repr, choices))}")
-    try:
-        plant_, _ = AddMultibodyPlant(plant, DiagramBuilder())
-        plant_.Finalize()
-    except RuntimeError as error:
-        raise ValueError(f"{where}: Drake refuses it: {error}") from None
 
 
 def profile_config(profile: str, **fields: Any) -> ExperimentConfig:

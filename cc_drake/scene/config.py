@@ -6,11 +6,10 @@ typed YAML (``yaml_load_typed``) reads :class:`SceneConfig`'s field types from t
 
 
 import dataclasses
+import math
 
 import numpy as np
 from pydrake.multibody.plant import (
-    ApplyMultibodyPlantConfig,
-    MultibodyPlant,
     MultibodyPlantConfig,
 )
 
@@ -100,6 +99,60 @@ class SceneConfig:
             check(getattr(self, name))
 
 
+DRAKE_CHOICES = {
+    "contact_model": ("point", "hydroelastic", "hydroelastic_with_fallback"),
+    "discrete_contact_approximation": ("", "tamsi", "sap", "similar", "lagged"),
+    "contact_surface_representation": ("triangle", "polygon"),
+}
+"""The values Drake 1.51 accepts for the plant's string settings (shown in the error)."""
+_POSITIVE = ("penetration_allowance", "stiction_tolerance")
+
+
+def check_plant_config(plant, *, where: str = "plant") -> None:
+    """ValueError naming the first setting of a ``MultibodyPlantConfig`` that Drake would
+    refuse, before anything is built or written.
+
+    Numbers are checked here first (Drake aborts the process on a non-positive
+    ``stiction_tolerance`` or a negative ``sap_near_rigid_threshold``); then an empty
+    plant is built with the config (Drake's own ``AddMultibodyPlant``, a millisecond),
+    which refuses an unknown ``contact_model``, ``discrete_contact_approximation`` or
+    ``contact_surface_representation``.
+
+    >>> from pydrake.multibody.plant import MultibodyPlantConfig
+    >>> check_plant_config(MultibodyPlantConfig(time_step=0.002, contact_model="pint"))
+    Traceback (most recent call last):
+    ...
+    ValueError: plant.contact_model = 'pint' is unknown to Drake; choose one of 'point', 'hydroelastic', 'hydroelastic_with_fallback'
+    """
+    from pydrake.multibody.plant import AddMultibodyPlant
+    from pydrake.systems.framework import DiagramBuilder
+
+    for name in _POSITIVE:
+        value = getattr(plant, name)
+        _Require(isinstance(value, int | float) and math.isfinite(value) and value > 0,
+                 f"{where}.{name} = {value!r} is invalid: must be a number > 0")
+    value = plant.sap_near_rigid_threshold
+    _Require(isinstance(value, int | float) and math.isfinite(value) and value >= 0,
+             f"{where}.sap_near_rigid_threshold = {value!r} is invalid: must be a number >= 0")
+    value = plant.time_step
+    _Require(isinstance(value, int | float) and math.isfinite(value) and value >= 0,
+             f"{where}.time_step = {value!r} is invalid: must be a number >= 0")
+    for name, choices in DRAKE_CHOICES.items():
+        value = getattr(plant, name)
+        _Require(value in choices, f"{where}.{name} = {value!r} is unknown to Drake; "
+                 f"choose one of {', '.join(map(repr, choices))}")
+    try:
+        plant_, _ = AddMultibodyPlant(plant, DiagramBuilder())
+        plant_.Finalize()
+    except RuntimeError as error:
+        raise ValueError(f"{where}: Drake refuses it: {error}") from None
+
+
+def _Require(condition: bool, message: str) -> None:
+    if not condition:
+        raise ValueError(message)
+
+
 def _CheckPlant(plant) -> None:
     if not isinstance(plant, MultibodyPlantConfig):
         raise ValueError(f"SceneConfig: plant must be a MultibodyPlantConfig, "
@@ -113,13 +166,9 @@ def _CheckPlant(plant) -> None:
             f"SceneConfig: plant.time_step = {step!r} must divide the "
             f"{FRAME_PERIOD * 1e3:g} ms frame (e.g. 0.004, 0.002, 0.001)"
         )
-    # Drake's own check of the other settings (contact model, approximation, ...):
-    # applied to a throwaway plant (~0.03 ms), its message names the setting.
-    try:
-        ApplyMultibodyPlantConfig(plant, MultibodyPlant(step))
-    except RuntimeError as error:
-        first_line = str(error).strip().splitlines()[0]
-        raise ValueError(f"SceneConfig: plant: {first_line}") from None
+    # Numbers and Drake's enums first (Drake aborts the process on some bad numbers),
+    # then Drake's own check of the rest on an empty plant.
+    check_plant_config(plant, where="scene.plant")
 
 
 def _Choice(name: str, choices: tuple[str, ...]):

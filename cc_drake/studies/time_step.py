@@ -167,7 +167,7 @@ def format_time_step_study(study: dict) -> str:
 
 def run_transfer_check(result_dir, *, steps=(0.001, 0.0005), seeds=None,
                        workers: int = 2) -> list[dict]:
-    """Do the best plans found at the default step still separate at smaller steps?
+    """Do the best plans found at the run's step still separate at smaller steps?
 
     For every cell and seed of a results folder: the seed's objects are drawn again from
     its ``scenario.yaml``, the best plan is simulated on the fit and test objects at each
@@ -183,14 +183,18 @@ def run_transfer_check(result_dir, *, steps=(0.001, 0.0005), seeds=None,
             anything is simulated).
     """
     import json
+    from pathlib import Path
 
+    from cc_drake.experiment.config import load_config
     from cc_drake.experiment.results import finished_seed_dirs
     from cc_drake.rollout import RolloutEngine
     from cc_drake.scenarios import read_scenario, sample_object_sets
     from cc_drake.scoring import Scorer
 
+    seed_dirs = finished_seed_dirs(result_dir, seeds=seeds)
+    scene = load_config(Path(result_dir) / "config.yaml").scene  # the run's own scene
     rows = []
-    for seed_dir in finished_seed_dirs(result_dir, seeds=seeds):
+    for seed_dir in seed_dirs:
         scenario = read_scenario(seed_dir / "scenario.yaml")
         sets = sample_object_sets(scenario)
         plan = np.load(seed_dir / "best_plan.npy")
@@ -198,7 +202,7 @@ def run_transfer_check(result_dir, *, steps=(0.001, 0.0005), seeds=None,
         objects = list(sets.fit.factors) + list(sets.test.factors)
         n_fit = len(sets.fit.factors)
         for step in steps:
-            config = _config(step, "hydroelastic_with_fallback")
+            config = _config(step, scene.plant.contact_model, scene)
             with RolloutEngine(objects, backend="threads", workers=workers,
                                config=config) as engine:
                 (result,) = engine.run(plan)

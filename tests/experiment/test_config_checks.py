@@ -51,7 +51,7 @@ def test_a_bad_plant_setting_is_refused_before_any_file(key, value, message, com
 def test_the_drake_choices_listed_are_the_ones_drake_accepts():
     from pydrake.multibody.plant import MultibodyPlantConfig
 
-    from cc_drake.experiment.config import DRAKE_CHOICES, check_plant_config
+    from cc_drake.scene.config import DRAKE_CHOICES, check_plant_config
 
     for name, choices in DRAKE_CHOICES.items():
         for value in choices:

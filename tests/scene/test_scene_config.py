@@ -12,9 +12,10 @@ from cc_drake.scene import SceneConfig
         ("spinning_model: bogus\n", "spinning_model = 'bogus' is unknown"),
         ("link_drag: viscous\n", "link_drag = 'viscous' is unknown"),
         ("plant:\n  time_step: 0.003\n", "plant.time_step = 0.003 must divide"),
-        ("plant:\n  contact_model: bogus\n", "Unknown contact_model: 'bogus'"),
+        ("plant:\n  contact_model: bogus\n",
+         "scene.plant.contact_model = 'bogus' is unknown to Drake"),
         ("plant:\n  discrete_contact_approximation: bogus\n",
-         "Unknown discrete_contact_approximation: 'bogus'"),
+         "scene.plant.discrete_contact_approximation = 'bogus' is unknown to Drake"),
     ],
 )
 def test_a_bad_value_from_typed_yaml_is_refused_naming_the_key(text, message):

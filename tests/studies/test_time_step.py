@@ -10,11 +10,11 @@ from cc_drake.studies.time_step import format_transfer_rows, run_transfer_check
 @pytest.mark.slow
 def test_transfer_check_at_the_runs_own_step_gives_the_runs_test_score(tiny_run):
     scores = json.loads((tiny_run / "cells" / "rq1_mass" / "seed_0" / "test_scores.json").read_text())
-    (row,) = run_transfer_check(tiny_run, steps=(0.002,))
-    assert (row["cell"], row["seed"], row["step_ms"]) == ("rq1_mass", "seed_0", 2.0)
+    (row,) = run_transfer_check(tiny_run, steps=(0.004,))  # the default step, the run's own
+    assert (row["cell"], row["seed"], row["step_ms"]) == ("rq1_mass", "seed_0", 4.0)
     assert (row["f1"], row["silhouette"]) == pytest.approx((scores["f1"], scores["silhouette"]))
     assert (row["c_default"], row["s_default"]) == (scores["f1"], scores["silhouette"])
-    assert "| rq1_mass | seed_0 | 2 ms |" in format_transfer_rows([row])
+    assert "| rq1_mass | seed_0 | 4 ms |" in format_transfer_rows([row])
 
 
 def test_transfer_check_refuses_a_folder_that_is_not_a_results_folder(tmp_path):
