@@ -86,7 +86,7 @@ def run_fidelity(*, recording: str | Path | Recording | None = None, out: str | 
         recording = load_recording(recording)
     if sets is not None or plans is not None:
         recording = recording.select(sets=sets, plans=plans)
-    _SplitLayout(recording, required=split)
+    layout = _SplitLayout(recording, required=split)  # refused before any simulation
     out = None if out is None else Path(out)
     if out is not None:
         from cc_drake.experiment.manifest import remove_manifest
@@ -97,7 +97,6 @@ def run_fidelity(*, recording: str | Path | Recording | None = None, out: str | 
     ours, failed = replay_recording(recording, config=config, backend=backend, workers=workers)
     seconds = time.perf_counter() - start
     figures = fidelity_figures(ours, recording, failed=failed)
-    layout = _SplitLayout(recording, required=split)
     if layout is not None:
         from cc_drake.scoring import Scorer
 
