@@ -13,10 +13,12 @@ cell) twice in subprocesses, into two folders:
    - SIGKILL of the whole command (its process group: the driver and its rollout
      workers), until ``kills`` attempts have been killed;
    - SIGKILL of one rollout worker process (``--backend processes``) in
-     ``worker_kills`` of the attempts while the seed is unfinished, at a random moment
-     (uniform, up to a quarter of the longest delay) after the command's workers are up,
-     the command then left to go on (the engine restarts the worker) for a random while
-     before a SIGKILL of the command, if it still runs;
+     ``worker_kills`` of the attempts (every other attempt while the seed is
+     unfinished): the first worker alive a random while (uniform, up to a quarter of the
+     longest delay) after the command's workers are up, the command then left to go on
+     for a random while before a SIGKILL of the command, if it still runs; survived when
+     the engine restarted the worker (a new worker process appeared, or its warning
+     says "restarting") and the attempt ended well or by that SIGKILL;
    - one attempt started under a file-size limit of 4 KiB (``RLIMIT_FSIZE``, the
      ``ulimit -f`` of a full disk) once the folder has a checkpoint (or half the kills
      are done), left to run until a write fails: it must end with exit 2 and an error
@@ -155,16 +157,21 @@ def _reference_timing(out: Path, process, start: float, first: float | None) -> 
 def _kill_a_worker(process: subprocess.Popen, record: dict[str, Any], *, delay: float,
                    rng: np.random.Generator) -> None:
     """Once the command's rollout workers are up, wait ``delay`` more seconds, SIGKILL
-    one of them, let the command go on (its engine restarts the worker) for a random
-    while, then SIGKILL the command if it still runs."""
+    the first worker alive from then on (the engine keeps its workers for one stage,
+    the search or the test, so there may be none at that very moment), let the command
+    go on (its engine restarts the worker) for a random while, then SIGKILL the command
+    if it still runs. ``record["restarted"]``: a new worker appeared after the kill."""
     workers = []
     while process.poll() is None and not workers:
         workers = _workers(process.pid)
-        time.sleep(0.1)
+        time.sleep(0.05)
     deadline = time.monotonic() + delay
     while process.poll() is None and time.monotonic() < deadline:
         time.sleep(0.01)
-    workers = _workers(process.pid) if process.poll() is None else []
+    workers = []
+    while process.poll() is None and not workers:
+        workers = _workers(process.pid)
+        time.sleep(0.01)
     if not workers:
         record["injected"] = False  # the command ended first
         return
@@ -173,8 +180,11 @@ def _kill_a_worker(process: subprocess.Popen, record: dict[str, Any], *, delay: 
     record.update(injected=True, worker_pid=victim)
     more = float(rng.uniform(0.5, max(2.0 * delay, 1.0)))
     deadline = time.monotonic() + more
+    seen = set(workers)
     while process.poll() is None and time.monotonic() < deadline:
-        time.sleep(0.01)
+        seen.update(_workers(process.pid))
+        time.sleep(0.05)
+    record["restarted"] = len(seen - set(workers)) > 0
     if process.poll() is None:
         _kill(process)
         record["then_sigkill_after"] = round(more, 3)
@@ -203,6 +213,10 @@ def _attempt(out: Path, args: list[str], *, fault: str, delay: float,
                                  and "Traceback" not in error)
     elif process.returncode not in (0, -signal.SIGKILL):
         record["error"] = error.strip().splitlines()[-1:] or [""]
+    if fault == "worker_sigkill" and record["injected"]:
+        said = [line.split("Warning: ", 1)[-1].strip() for line in error.splitlines()
+                if "restarting" in line]
+        record["engine_said"] = said[0] if said else ""
     record.update(_progress(out))
     return record
 
@@ -244,8 +258,9 @@ def run_fault_injection(*, out: str | os.PathLike, args: list[str], kills: int =
             faults = []  # nothing left for a worker to do: no worker kill possible
         if not disk_full_done and (progress["iterations"] >= 1 or killed >= kills // 2):
             fault, disk_full_done = "disk_full", True
-        elif faults and progress["finished_seeds"] == 0 and rng.random() < 0.5:
-            fault = faults.pop()
+        elif faults and progress["finished_seeds"] == 0 and (
+                not attempts or attempts[-1]["fault"] != "worker_sigkill"):
+            fault = faults.pop()  # every other attempt while the seed is unfinished
         else:
             fault = "sigkill"
         # a worker is killed once the engine runs: after the reference's first checkpoint
@@ -286,7 +301,9 @@ def _summary(args, reference, attempts, final_exit, final_error, comparison, *,
                             "disk_full": len(disk)},
         "faults_survived": {
             "driver_sigkill": len(sigkills) if final_exit == 0 else 0,
-            "worker_sigkill": sum(a["exit"] in (0, -signal.SIGKILL) for a in workers),
+            "worker_sigkill": sum(a["exit"] in (0, -signal.SIGKILL)
+                                  and (a["restarted"] or bool(a["engine_said"]))
+                                  for a in workers),
             "disk_full": sum(bool(a.get("clear_error")) for a in disk)},
         "attempts_that_failed_otherwise": unexpected,
         "final_exit": final_exit,

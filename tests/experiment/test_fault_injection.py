@@ -23,9 +23,12 @@ def test_the_fault_injection_script_on_a_tiny_run(tmp_path):
     summary = json.loads(summary_path.read_text())
     assert summary["faults_injected"]["driver_sigkill"] >= 2
     assert summary["faults_injected"]["disk_full"] == 1
+    assert summary["faults_injected"]["worker_sigkill"] == 1
     assert summary["faults_survived"] == {
-        **summary["faults_survived"], "disk_full": 1,
+        "disk_full": 1, "worker_sigkill": 1,
         "driver_sigkill": summary["faults_injected"]["driver_sigkill"]}
+    worker = next(a for a in summary["attempts"] if a["fault"] == "worker_sigkill")
+    assert worker["restarted"] and "restarting it" in worker["engine_said"]
     assert summary["final_exit"] == 0 and summary["attempts_that_failed_otherwise"] == []
     assert summary["results_equal"] and summary["manifests_intact"]
     assert "cells/rq1_mass/seed_0/best_plan.npy" in summary["compared"]
