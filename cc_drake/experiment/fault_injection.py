@@ -5,10 +5,10 @@ cell) twice in subprocesses, into two folders:
 
 1. ``reference/``: uninterrupted; its wall time sets the scale of the kill moments.
 2. ``faulted/``: started again and again, each attempt hit by one fault at a random
-   moment, log-uniform between 0.2 s and the reference's time to its first checkpoint
-   plus 1.5 iterations (so the kills spread over every stage, the start-up, the engine
-   build, the search, the test and the writing of the results, without the whole run
-   costing 20 reference runs):
+   moment, log-uniform between 0.2 s and the reference's wall time (so the kills
+   spread over every stage: the start-up, the engine build, the search, the test, the
+   writing of the results; an attempt resumes what the last one checkpointed, so the
+   later stages are reached by the attempts killed late):
 
    - SIGKILL of the whole command (its process group: the driver and its rollout
      workers), until ``kills`` attempts have been killed;
@@ -242,7 +242,7 @@ def run_fault_injection(*, out: str | os.PathLike, args: list[str], kills: int =
     if longest is None:
         background = None
         reference = _reference(out / "reference", args)
-        longest = reference["first_checkpoint_seconds"] + 1.5 * reference["iteration_seconds"]
+        longest = reference["seconds"]
     else:
         background = _Reference(out / "reference", args)
     faults = ["worker_sigkill"] * worker_kills
@@ -292,6 +292,7 @@ def _summary(args, reference, attempts, final_exit, final_error, comparison, *,
     unexpected = [a for a in attempts if a["exit"] not in (0, -signal.SIGKILL)
                   and a["fault"] != "disk_full"]
     check = verify_folder(comparison["faulted"])
+    iterations = _progress(comparison["reference"])["iterations"]
     return {
         "command": ["cc-drake", "experiment", *args],
         "reference_seconds": round(reference["seconds"], 1),
@@ -299,6 +300,7 @@ def _summary(args, reference, attempts, final_exit, final_error, comparison, *,
         "longest_delay_seconds": round(longest, 1),
         "faults_injected": {"driver_sigkill": len(sigkills), "worker_sigkill": len(workers),
                             "disk_full": len(disk)},
+        "driver_sigkills_by_stage": _by_stage(sigkills, iterations),
         "faults_survived": {
             "driver_sigkill": len(sigkills) if final_exit == 0 else 0,
             "worker_sigkill": sum(a["exit"] in (0, -signal.SIGKILL)
@@ -315,6 +317,23 @@ def _summary(args, reference, attempts, final_exit, final_error, comparison, *,
         "attempts": attempts,
         "seconds": round(seconds, 1),
     }
+
+
+def _by_stage(attempts: list[dict[str, Any]], iterations: int) -> dict[str, int]:
+    """How many of ``attempts`` were killed in each stage, told by what the folder held
+    just after the kill (``iterations``: the reference's checkpointed iterations)."""
+    stages = {"before_first_checkpoint": 0, "search": 0, "test_and_writing": 0,
+              "finished_seed": 0}
+    for attempt in attempts:
+        if attempt["finished_seeds"]:
+            stages["finished_seed"] += 1
+        elif attempt["iterations"] == 0:
+            stages["before_first_checkpoint"] += 1
+        elif attempt["iterations"] < iterations:
+            stages["search"] += 1
+        else:
+            stages["test_and_writing"] += 1
+    return stages
 
 
 def _without_timing(data: Any) -> Any:
@@ -353,4 +372,4 @@ def compare_results(faulted: Path, reference: Path) -> dict[str, Any]:
     except (OSError, ValueError):
         differences.append("results.json")
     return {"equal": not differences and bool(seeds), "differences": differences,
-            "compared": compared, "faulted": faulted}
+            "compared": compared, "faulted": faulted, "reference": reference}
