@@ -150,7 +150,7 @@ def _write_plots(out: Path, *, quiet: bool) -> None:
         try:
             paths = write_result_plots(out)
         except OSError as error:  # matplotlib and Graphviz do not always name the file
-            from cc_drake.experiment.files import WriteError
+            from cc_drake.files import WriteError
 
             raise WriteError(error.errno or 0, error.strerror or str(error),
                              error.filename or str(out / "plots")) from None

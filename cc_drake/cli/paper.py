@@ -109,7 +109,7 @@ def run(args: argparse.Namespace) -> int:
 
 def _write_report(out: Path, folders: list[Path]) -> None:
     from cc_drake.cli.report import report_markdown
-    from cc_drake.experiment.files import write_text_atomic
+    from cc_drake.files import write_text_atomic
 
     page = report_markdown(folders, out_dir=out, curves_dir=out / "report_curves")
     write_text_atomic(out / "report.md", page)

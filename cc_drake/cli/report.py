@@ -56,7 +56,7 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
 
 def run(args: argparse.Namespace) -> int:
     """Read the folders, write the page. Returns the exit code."""
-    from cc_drake.experiment.files import write_text_atomic
+    from cc_drake.files import write_text_atomic
 
     if not args.folders:
         raise ValueError("no results folder given: cc-drake report DIR [DIR ...] --out FILE.md")

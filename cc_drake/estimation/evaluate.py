@@ -34,8 +34,8 @@ from cc_drake.estimation.config import default_nuisance
 from cc_drake.estimation.node import ASSIGNMENTS, RULES, node_ids
 from cc_drake.estimation.tree import PlanTree, rollout_engines
 from cc_drake.experiment.config import derived_seeds
-from cc_drake.experiment.files import read_json, write_json_atomic, write_text_atomic
 from cc_drake.factors import FACTOR_NAMES, Factors
+from cc_drake.files import read_json, write_json_atomic, write_text_atomic
 
 __all__ = ["BASELINES", "EvaluationReport", "evaluate_tree", "heldout_cubes", "random_plan"]
 
@@ -298,7 +298,7 @@ def _accuracy_cell(node: dict, rule: str) -> str:
 
 
 def _write_per_cube_csv(out: Path, per_cube: dict) -> None:
-    from cc_drake.experiment.files import write_csv_atomic
+    from cc_drake.files import write_csv_atomic
 
     keys = [k for k in per_cube if k != "value"]
     header = ["value"] + [f"{k}_{p}" for k in keys for p in ("low", "high")]

@@ -37,9 +37,9 @@ import yaml
 
 from cc_drake.estimation.config import TreeConfig, check_value
 from cc_drake.estimation.node import ROOT, Decision, NodeClassifier, child_id, node_ids, split
-from cc_drake.experiment.files import read_json
 from cc_drake.experiment.manifest import check_manifest
 from cc_drake.factors import FACTOR_NAMES
+from cc_drake.files import read_json
 
 __all__ = ["NODE_FILES", "Estimate", "PlanTree", "TreeNode", "rollout_engines"]
 

@@ -21,8 +21,8 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
-from cc_drake.experiment.files import read_json, write_csv_atomic, write_json_atomic
 from cc_drake.experiment.protocol import ITERATION_COLUMNS, IterationRow
+from cc_drake.files import read_json, write_csv_atomic, write_json_atomic
 
 __all__ = ["CHECKPOINT_FORMAT", "CheckpointStore"]
 

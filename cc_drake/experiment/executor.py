@@ -13,7 +13,7 @@ so a cluster needs no shared file system: a task gets the files of its seed fold
 (checkpoint, scenario, a planner's snapshot) as arguments, runs ``run_item`` in a scratch
 copy of that folder on its node, and after every iteration sends the files that changed
 (a :class:`FolderMirror`) to a queue actor on the driver's node; the driver writes them
-with :func:`~cc_drake.experiment.files.write_bytes_atomic`, ``checkpoint.json`` after
+with :func:`~cc_drake.files.write_bytes_atomic`, ``checkpoint.json`` after
 the files it refers to and ``manifest.json`` last. A task whose worker or node dies is
 resubmitted from the files the driver holds, so it loses at most the iteration in flight;
 after :data:`MAX_DEATHS_IN_A_ROW` deaths with no iteration between, the run stops with an
@@ -32,7 +32,7 @@ from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
-from cc_drake.experiment.files import write_bytes_atomic
+from cc_drake.files import write_bytes_atomic
 
 __all__ = ["EXECUTORS", "MAX_DEATHS_IN_A_ROW", "FolderMirror", "LocalExecutor", "RayExecutor",
            "apply_changes", "make_executor"]

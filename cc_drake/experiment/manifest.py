@@ -22,7 +22,7 @@ import os
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from cc_drake.experiment.files import write_json_atomic
+from cc_drake.files import write_json_atomic
 
 __all__ = ["FINISHED_MARKERS", "MANIFEST_FORMAT", "MANIFEST_NAME", "Damage", "FolderCheck",
            "check_manifest", "file_sha256", "listed_files", "remove_manifest",

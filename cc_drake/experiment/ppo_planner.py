@@ -32,8 +32,8 @@ from typing import Any
 
 import numpy as np
 
-from cc_drake.experiment.files import write_bytes_atomic, write_csv_atomic, write_json_atomic
 from cc_drake.experiment.protocol import IterationRow, SearchOutcome, SearchProblem
+from cc_drake.files import write_bytes_atomic, write_csv_atomic, write_json_atomic
 from cc_drake.planners.ppo import POLICY_NAME, PPOConfig, PPOPlanner, resume_fields
 
 __all__ = ["CURVE_NAME", "SUMMARY_NAME", "UPDATES_NAME", "FrozenPPOExperimentPlanner",

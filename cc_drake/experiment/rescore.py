@@ -26,7 +26,7 @@ from typing import Any
 
 import numpy as np
 
-from cc_drake.experiment.files import read_json, write_json_atomic
+from cc_drake.files import read_json, write_json_atomic
 
 __all__ = ["RESCORED_NAME", "like_with_like_markdown", "rescore_folder", "rescore_seed"]
 

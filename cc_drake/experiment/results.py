@@ -35,12 +35,6 @@ from typing import Any
 
 import numpy as np
 
-from cc_drake.experiment.files import (
-    read_json,
-    write_csv_atomic,
-    write_json_atomic,
-    write_text_atomic,
-)
 from cc_drake.experiment.paper import (
     format_range_groups,
     paper_range,
@@ -48,6 +42,12 @@ from cc_drake.experiment.paper import (
     range_groups,
     range_text,
     ranges_agree,
+)
+from cc_drake.files import (
+    read_json,
+    write_csv_atomic,
+    write_json_atomic,
+    write_text_atomic,
 )
 
 __all__ = [

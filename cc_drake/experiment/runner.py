@@ -53,13 +53,6 @@ import yaml
 from cc_drake.experiment.adapters import make_planner
 from cc_drake.experiment.checkpoint import CheckpointStore
 from cc_drake.experiment.config import ExperimentConfig, derived_seeds, run_differences
-from cc_drake.experiment.files import (
-    WriteError,
-    read_json,
-    write_json_atomic,
-    write_npy_atomic,
-    write_text_atomic,
-)
 from cc_drake.experiment.lock import FolderLock
 from cc_drake.experiment.manifest import (
     MANIFEST_NAME,
@@ -80,6 +73,13 @@ from cc_drake.experiment.seeds import (
     finished_row,
     legacy_problems,
     results_row,
+)
+from cc_drake.files import (
+    WriteError,
+    read_json,
+    write_json_atomic,
+    write_npy_atomic,
+    write_text_atomic,
 )
 
 __all__ = ["ExperimentReport", "WorkItem", "run_experiment", "work_items"]

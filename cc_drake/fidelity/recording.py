@@ -100,7 +100,7 @@ class Recording:
         """Writes the recording as ``.npz`` in the format it is read in."""
         import io
 
-        from cc_drake.experiment.files import write_bytes_atomic
+        from cc_drake.files import write_bytes_atomic
 
         arrays = {"plans": self.plans, "factors": np.array(json.dumps(
             [f.as_dict() for f in self.factor_sets])),

@@ -112,8 +112,8 @@ def run_fidelity(*, recording: str | Path | Recording | None = None, out: str | 
         {"set": int(i), "plan": int(j)} for i, j in np.argwhere(failed)
     ]
     if out is not None:
-        from cc_drake.experiment.files import write_json_atomic, write_text_atomic
         from cc_drake.fidelity.plots import write_fidelity_plots
+        from cc_drake.files import write_json_atomic, write_text_atomic
 
         write_json_atomic(out / "fidelity.json", figures)
         write_text_atomic(out / "fidelity.md", format_fidelity(figures))

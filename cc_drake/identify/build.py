@@ -26,12 +26,12 @@ import numpy as np
 import yaml
 
 from cc_drake.experiment.config import config_differences, derived_seeds
-from cc_drake.experiment.files import (
+from cc_drake.factors import FACTOR_NAMES, FACTOR_RANGES, Factors
+from cc_drake.files import (
     write_json_atomic,
     write_npy_atomic,
     write_text_atomic,
 )
-from cc_drake.factors import FACTOR_NAMES, FACTOR_RANGES, Factors
 from cc_drake.identify.config import IdentifyConfig
 from cc_drake.identify.posterior import Posterior
 from cc_drake.identify.simulate import from_unit, sample_cubes, simulate_chunks, to_unit

@@ -19,7 +19,7 @@ import numpy as np
 
 from cc_drake.episode import ACTION_DIM, HORIZON
 from cc_drake.experiment.config import derived_seeds
-from cc_drake.experiment.files import read_json, write_json_atomic, write_npy_atomic
+from cc_drake.files import read_json, write_json_atomic, write_npy_atomic
 from cc_drake.identify.config import IdentifyConfig
 
 __all__ = ["design_plans", "random_plans"]

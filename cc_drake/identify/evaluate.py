@@ -24,8 +24,8 @@ from pathlib import Path
 import numpy as np
 
 from cc_drake.experiment.config import derived_seeds
-from cc_drake.experiment.files import write_json_atomic, write_text_atomic
 from cc_drake.factors import FACTOR_NAMES
+from cc_drake.files import write_json_atomic, write_text_atomic
 from cc_drake.identify.build import Identifier, default_engines
 from cc_drake.identify.calibration import factor_table
 from cc_drake.identify.simulate import WIDTHS, sample_cubes, simulate_chunks

@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from cc_drake.estimation.baseline import _NoTracker, require_sbi
-from cc_drake.experiment.files import read_json, write_json_atomic
+from cc_drake.files import read_json, write_json_atomic
 
 __all__ = ["Posterior"]
 

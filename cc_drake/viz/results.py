@@ -268,7 +268,7 @@ def _read_config(path: Path) -> dict[str, Any]:
 
 def _read_rows(path: Path) -> tuple[list[Any], Path]:
     """The raw rows and the file(s) they came from (results.json, else the cells)."""
-    from cc_drake.experiment.files import read_json
+    from cc_drake.files import read_json
 
     results = path / "results.json"
     if results.is_file():

@@ -24,9 +24,9 @@ from cc_drake.experiment import (
     make_planner,
     resolve_config,
 )
-from cc_drake.experiment.files import read_json, write_json_atomic
 from cc_drake.experiment.paper import paper_values
 from cc_drake.experiment.results import render_table, summarize
+from cc_drake.files import read_json, write_json_atomic
 from cc_drake.scene import SceneConfig
 from cc_drake.scoring import Scorer, ScorerConfig
 
