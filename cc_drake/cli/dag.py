@@ -51,8 +51,8 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
 
 def run(args: argparse.Namespace) -> int:
     """Write the DAG; print the paths written. Returns the exit code."""
-    from cc_drake.dag import scenario_dag, system_dag, write_dag
     from cc_drake.scenarios import load_scenario, scenario_names
+    from cc_drake.scenarios.dag import scenario_dag, system_dag, write_dag
 
     if args.list:
         print("\n".join(scenario_names()))

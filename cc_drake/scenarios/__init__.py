@@ -6,7 +6,8 @@ or read from a file (:func:`load_scenario`), and turned into objects by
 :func:`sample_object_sets`. Modules, each importing only those before it:
 ``model`` (the dataclasses), ``cells`` (groups as weighted boxes),
 ``validation``, ``io`` (YAML), ``families`` (the paper's RQ1–RQ5), ``lookup``
-(a name, a file or YAML text), and ``sampling``:
+(a name, a file or YAML text), ``sampling``, and ``dag`` (a scenario's causal DAG with
+pydot; not imported here, so importing the package does not import pydot):
 
 >>> from cc_drake.scenarios import get_scenario, sample_object_sets
 >>> scenario = get_scenario("rq1/mass")

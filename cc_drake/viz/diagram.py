@@ -6,7 +6,7 @@ system, headed by its class and its name (``plan_source``, ``plant``,
 ``robot_logger``: the scene's systems sit in the variation's own diagram), one row
 per port, one edge per connection; depth 2 opens the torque law's and the table
 spinning friction's own diagrams. This module adds a caption with
-the variation's factors and writes it through :func:`cc_drake.dag.write_dag`
+the variation's factors and writes it through :func:`cc_drake.scenarios.dag.write_dag`
 (``.dot`` always; ``.svg``/``.png``/``.pdf`` with Graphviz).
 
 :func:`parse_diagram_dot` reads such DOT text back into system names and
@@ -114,11 +114,11 @@ def write_variation_diagram(
     """Writes :func:`variation_diagram_dot` to ``out`` (.dot, .svg, .png or .pdf).
 
     Returns:
-        The paths written, the ``.dot`` first (see :func:`cc_drake.dag.write_dag`;
+        The paths written, the ``.dot`` first (see :func:`cc_drake.scenarios.dag.write_dag`;
         it raises ``GraphvizNotFoundError`` for a rendering without Graphviz,
         after writing the ``.dot``).
     """
-    from cc_drake.dag import write_dag
+    from cc_drake.scenarios.dag import write_dag
 
     text = variation_diagram_dot(
         factors, config=config, max_depth=max_depth, split_plant=split_plant

@@ -185,7 +185,7 @@ def plot_search_curve(runs: list[SeedRun], stem: Path) -> list[Path]:
 
 def write_scenario_dag(scenario, out_dir: Path) -> list[Path]:
     """``dag.dot`` always, ``dag.svg`` and ``dag.png`` when Graphviz is installed."""
-    from cc_drake.dag import GraphvizNotFoundError, scenario_dag, write_dag
+    from cc_drake.scenarios.dag import GraphvizNotFoundError, scenario_dag, write_dag
 
     graph = scenario_dag(scenario)
     paths = write_dag(graph, out_dir / "dag.dot")

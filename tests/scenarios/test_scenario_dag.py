@@ -6,9 +6,11 @@ import shutil
 import pydot
 import pytest
 
-from cc_drake import dag
+import cc_drake.scenarios.dag as dag
 from cc_drake.cli import main
-from cc_drake.dag import (
+from cc_drake.factors import FACTOR_NAMES
+from cc_drake.scenarios import get_scenario
+from cc_drake.scenarios.dag import (
     OBSERVATION,
     GraphvizNotFoundError,
     dag_edges,
@@ -16,8 +18,6 @@ from cc_drake.dag import (
     system_dag,
     write_dag,
 )
-from cc_drake.factors import FACTOR_NAMES
-from cc_drake.scenarios import get_scenario
 
 HAS_DOT = shutil.which("dot") is not None
 M1_EDGES = {
