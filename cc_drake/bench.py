@@ -107,7 +107,7 @@ def _ray_throughput(plans, *, workers: int, num_variations: int) -> dict | None:
 
     if importlib.util.find_spec("ray") is None:
         return None
-    from cc_drake.distributed import RaySession
+    from cc_drake.rollout import RaySession
 
     start = time.perf_counter()
     with RaySession(num_cpus=workers):

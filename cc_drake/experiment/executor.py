@@ -130,7 +130,7 @@ def apply_changes(directory: Path, changes: dict[str, Any]) -> None:
 
 def _RemoteCell(run_item: RunItem, item, files: dict[str, bytes], queue, key) -> tuple:
     """The body of a Ray task: ``run_item`` in a scratch copy of the seed's folder."""
-    from cc_drake.rollout_workers import this_process
+    from cc_drake.rollout import this_process
 
     queue.put(("start", key, this_process()))
     scratch = Path(tempfile.mkdtemp(prefix="cc-drake-cell-"))
@@ -152,12 +152,12 @@ class RayExecutor:
     """Items as Ray tasks of ``cpus_per_cell`` CPUs; the driver writes every file.
 
     address: None starts Ray on this machine; "auto" or "HOST:PORT" joins a cluster
-    (see :class:`cc_drake.distributed.RaySession`).
+    (see :class:`cc_drake.rollout.RaySession`).
     """
 
     def __init__(self, *, address: str | None = None, cpus_per_cell: int = 1,
                  quiet: bool = False):
-        from cc_drake.distributed import RaySession, import_ray
+        from cc_drake.rollout import RaySession, import_ray
 
         import_ray()
         if isinstance(cpus_per_cell, bool) or not isinstance(cpus_per_cell, int) \
@@ -260,7 +260,7 @@ class _RayRun:
                 yield index, row
 
     def _Died(self, index: int, error) -> None:
-        from cc_drake.distributed import death_summary
+        from cc_drake.rollout import death_summary
 
         item, how = self.items[index], death_summary(error)
         self.deaths[index] += 1

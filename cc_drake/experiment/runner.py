@@ -233,7 +233,7 @@ def _check_execution(backend: str, workers: int | None) -> int:
     if backend == "serial" and workers != 1:
         raise ValueError(f"workers {workers} is invalid for the serial backend: must be 1")
     if backend == "ray":
-        from cc_drake.distributed.actors import check_ray_capacity
+        from cc_drake.rollout import check_ray_capacity
 
         check_ray_capacity(workers)  # starts a local Ray unless one runs
     return workers

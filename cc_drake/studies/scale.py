@@ -36,8 +36,7 @@ built in all)."""
 def side_by_side(*, variations: int = 8, plans: int = 4, rounds: int = 3, seed: int = 0) -> dict:
     """Episodes/s of "processes" and "ray" at 2 workers, batches interleaved (medians)."""
     from cc_drake.bench import _bench_factor_sets
-    from cc_drake.distributed import RaySession
-    from cc_drake.rollout import RolloutEngine
+    from cc_drake.rollout import RaySession, RolloutEngine
 
     batch = np.random.default_rng(seed).uniform(-1.0, 1.0, (plans, 6, 9))
     factor_sets = _bench_factor_sets(variations)
@@ -87,7 +86,7 @@ def cell_scaling(*, nodes: int = 2, items: int = 4, iterations: int = 2, plans: 
     """k = ``items`` items on a local cluster of ``nodes`` one-CPU nodes vs one item alone."""
     from ray.cluster_utils import Cluster
 
-    from cc_drake.distributed import import_ray
+    from cc_drake.rollout import import_ray
 
     ray = import_ray()
     walls = {}

@@ -17,7 +17,7 @@ Backends:
 - ``"processes"``: one spawned process per worker, each building its own
   diagrams (they can not be pickled); plans go in and arrays come out
   through pipes.
-- ``"ray"``: one Ray actor per worker (:mod:`cc_drake.distributed`), on this
+- ``"ray"``: one Ray actor per worker (:mod:`cc_drake.rollout.ray_actors`), on this
   machine or on a cluster; needs ``pip install 'cc-drake[ray]'``. Ray is
   imported only for this backend; without a running Ray the engine starts a
   local one (``ray.init(address=...)`` first to use a cluster).
@@ -47,7 +47,9 @@ import numpy as np
 
 from cc_drake.episode import ACTION_DIM, CUBE_POSITION, HORIZON, NUM_FRAMES, validate_plan
 from cc_drake.factors import Factors
-from cc_drake.rollout_workers import LocalWorker, ProcessWorker, WorkerDied
+from cc_drake.rollout.ray_actors import RayWorker, check_ray_capacity
+from cc_drake.rollout.ray_session import RAY_MISSING
+from cc_drake.rollout.workers import LocalWorker, ProcessWorker, WorkerDied
 
 BACKENDS = ("serial", "threads", "processes", "ray")
 MAX_DEATHS_IN_A_ROW = 3
@@ -133,8 +135,6 @@ def _validate_backend(backend: str, workers: int | None) -> int:
     if backend not in BACKENDS:
         raise ValueError(f"backend: {backend!r} is unknown; choose one of {list(BACKENDS)}")
     if backend == "ray" and importlib.util.find_spec("ray") is None:
-        from cc_drake.distributed import RAY_MISSING
-
         raise ValueError(f"backend 'ray': {RAY_MISSING}")
     if workers is None:
         return 1 if backend == "serial" else max(1, os.cpu_count() or 1)
@@ -166,8 +166,6 @@ class RolloutEngine:
         self._owner = [i % self.workers for i in range(len(self.factor_sets))]
         self._context = multiprocessing.get_context("spawn") if backend == "processes" else None
         if backend == "ray":
-            from cc_drake.distributed.actors import check_ray_capacity
-
             check_ray_capacity(self.workers)
         self._workers = [self._NewWorker(w) for w in range(self.workers)]
         self._deaths = [0] * self.workers
@@ -204,8 +202,6 @@ class RolloutEngine:
         if self.backend == "processes":
             return ProcessWorker(shard, self._config, context=self._context)
         if self.backend == "ray":
-            from cc_drake.distributed.actors import RayWorker
-
             return RayWorker(shard, self._config)
         return LocalWorker(shard, self._config)
 

@@ -1,6 +1,6 @@
-"""The ``"ray"`` backend of :class:`cc_drake.rollout.RolloutEngine`: one actor per worker.
+"""The ``"ray"`` backend of :class:`cc_drake.rollout.engine.RolloutEngine`: one actor per worker.
 
-Each actor is a :class:`cc_drake.rollout_workers.Shard` living in a Ray worker process
+Each actor is a :class:`cc_drake.rollout.workers.Shard` living in a Ray worker process
 (one CPU each, anywhere in the cluster); it builds its variations once, on its first
 call, exactly as a "processes" worker does, so the episodes are bitwise those of the
 "serial" backend. The nodes need cc-drake installed (the same version), nothing else:
@@ -9,8 +9,8 @@ plans go to the actors and episodes come back through Ray's object store.
 
 from __future__ import annotations
 
-from cc_drake.distributed import death_summary, ensure_ray, import_ray
-from cc_drake.rollout_workers import Shard, WorkerDied
+from cc_drake.rollout.ray_session import death_summary, ensure_ray, import_ray
+from cc_drake.rollout.workers import Shard, WorkerDied
 
 __all__ = ["RayWorker", "check_ray_capacity"]
 

@@ -5,12 +5,12 @@ and answers ``call(method, *args)`` with the result of ``Shard.method(*args)``:
 
 - :class:`LocalWorker`: the shard in this process (the "serial" and "threads" backends);
 - :class:`ProcessWorker`: the shard in a spawned process, requests through a pipe;
-- ``cc_drake.distributed.actors.RayWorker``: the shard in a Ray actor (imported only
-  for the "ray" backend).
+- :class:`cc_drake.rollout.ray_actors.RayWorker`: the shard in a Ray actor (the "ray"
+  backend).
 
 A worker whose process dies raises :class:`WorkerDied` saying how (the signal, the exit
 code, or what Ray reports); the engine then restarts it (see
-:class:`cc_drake.rollout.RolloutEngine`). An exception inside the shard (a bug, not a
+:class:`cc_drake.rollout.engine.RolloutEngine`). An exception inside the shard (a bug, not a
 death) is a ``RuntimeError`` and is not retried.
 """
 

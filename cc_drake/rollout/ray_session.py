@@ -1,11 +1,12 @@
-"""Ray for cc-drake: a rollout backend and cell-level parallelism (``docs/scale.md``).
+"""Ray for cc-drake: the session behind the ``"ray"`` rollout backend and cell-level
+parallelism (``docs/scale.md``).
 
 Ray is an optional extra (``pip install 'cc-drake[ray]'``). Nothing here imports it at
 module level; :func:`import_ray` does, with a clear error when it is missing.
 
-- :mod:`cc_drake.distributed.actors`: the ``"ray"`` backend of
-  :class:`cc_drake.rollout.RolloutEngine` (one actor per worker, each owning a shard of
-  the variations).
+- :mod:`cc_drake.rollout.ray_actors`: the ``"ray"`` backend of
+  :class:`cc_drake.rollout.engine.RolloutEngine` (one actor per worker, each owning a
+  shard of the variations).
 - :class:`RaySession`: connect to a cluster (``address="auto"`` or ``"HOST:PORT"``) or
   start Ray on this machine, and shut it down afterwards if it started it.
 - ``cc_drake.experiment.executor``: cells x seeds as Ray tasks (``--executor ray``).

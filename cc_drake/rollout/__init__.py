@@ -1,0 +1,66 @@
+"""Rollouts: plans run on many factor variations, by persistent workers (docs/rollout.md).
+
+- :mod:`cc_drake.rollout.engine`: :class:`RolloutEngine` (one plan or a batch on N
+  variations, backends serial/threads/processes/ray, dead workers restarted),
+  :class:`RolloutResult`, :func:`simulate`.
+- :mod:`cc_drake.rollout.workers`: a worker's :class:`Shard` of variations and the ways
+  to run it (:class:`LocalWorker`, :class:`ProcessWorker`).
+- :mod:`cc_drake.rollout.ray_actors`: the ``"ray"`` backend's workers, Ray actors.
+- :mod:`cc_drake.rollout.ray_session`: Ray itself, optional (``pip install
+  'cc-drake[ray]'``): :class:`RaySession` connects to a cluster or starts Ray here; the
+  experiment executor uses it too.
+
+Nothing here imports pydrake or Ray at import time: a worker builds its diagrams on its
+first call, and Ray is imported only when it is used.
+"""
+
+from cc_drake.rollout.engine import (
+    BACKENDS,
+    MAX_DEATHS_IN_A_ROW,
+    RolloutEngine,
+    RolloutResult,
+    RolloutWorkerError,
+    simulate,
+    validate_plans,
+)
+from cc_drake.rollout.ray_actors import RayWorker, check_ray_capacity
+from cc_drake.rollout.ray_session import (
+    RAY_MISSING,
+    RaySession,
+    check_address,
+    death_summary,
+    ensure_ray,
+    import_ray,
+)
+from cc_drake.rollout.workers import (
+    LocalWorker,
+    ProcessWorker,
+    Shard,
+    WorkerDied,
+    describe_exit,
+    this_process,
+)
+
+__all__ = [
+    "BACKENDS",
+    "MAX_DEATHS_IN_A_ROW",
+    "RAY_MISSING",
+    "LocalWorker",
+    "ProcessWorker",
+    "RaySession",
+    "RayWorker",
+    "RolloutEngine",
+    "RolloutResult",
+    "RolloutWorkerError",
+    "Shard",
+    "WorkerDied",
+    "check_address",
+    "check_ray_capacity",
+    "death_summary",
+    "describe_exit",
+    "ensure_ray",
+    "import_ray",
+    "simulate",
+    "this_process",
+    "validate_plans",
+]

@@ -1,0 +1,79 @@
+"""Worker deaths on every backend that has worker processes. The deaths are real: a
+worker process (or Ray actor) gets SIGKILL in the middle of a batch, and the engine must
+restart it and give the uninterrupted result."""
+
+import os
+import signal
+import threading
+
+import numpy as np
+import pytest
+
+from cc_drake.rollout import (
+    MAX_DEATHS_IN_A_ROW,
+    LocalWorker,
+    RolloutEngine,
+    RolloutWorkerError,
+    WorkerDied,
+)
+
+
+def _pid(worker) -> int:
+    """The process id of a worker ("processes": its Process; "ray": what the actor said)."""
+    return worker.pid if hasattr(worker, "pid") else int(worker.where.split("pid ")[1].split()[0])
+
+
+def assert_same(results, reference):
+    for ours, theirs in zip(results, reference, strict=True):
+        np.testing.assert_array_equal(ours.cube_states, theirs.cube_states)
+        np.testing.assert_array_equal(ours.robot_states, theirs.robot_states)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("backend", "how"), [("processes", "killed by SIGKILL"),
+                                              ("ray", r"died \(Ray: ")])
+def test_a_worker_killed_mid_batch_is_restarted(request, factor_sets, backend, how, plans,
+                                                serial_results):
+    if backend == "ray":
+        request.getfixturevalue("local_ray")
+    batch = np.concatenate([plans] * 3)  # 12 episodes a worker: killed in the middle
+    with RolloutEngine(factor_sets, backend=backend, workers=2) as engine:
+        victim = _pid(engine._workers[1])
+        killer = threading.Timer(0.2, os.kill, (victim, signal.SIGKILL))
+        killer.start()
+        with pytest.warns(RuntimeWarning, match=f"rollout worker 1 .*{how}.*variations \\[1, 3\\]"):
+            results = engine.run(batch)
+        killer.join()
+        assert _pid(engine._workers[1]) != victim
+        assert_same(results, serial_results * 3)
+        assert_same(engine.run(plans[:1]), serial_results[:1])  # and it goes on working
+
+
+def test_a_knot_by_knot_episode_survives_a_killed_worker(factor_sets, plans, serial_results):
+    with RolloutEngine(factor_sets, backend="processes", workers=2) as engine:
+        engine.begin()
+        for knot in range(6):
+            if knot == 3:
+                os.kill(engine._workers[0].pid, signal.SIGKILL)
+                engine._workers[0]._process.join()
+                with pytest.warns(RuntimeWarning, match="killed by SIGKILL"):
+                    engine.step_knot(knot, plans[0][knot])
+            else:
+                engine.step_knot(knot, plans[0][knot])
+        assert_same([engine.episodes()], serial_results[:1])
+
+
+class _AlwaysDying(LocalWorker):
+    def call(self, method, *args):
+        raise WorkerDied("killed by SIGKILL")
+
+
+def test_a_worker_that_keeps_dying_is_a_clear_error(monkeypatch, factor_sets):
+    monkeypatch.setattr(RolloutEngine, "_NewWorker",
+                        lambda self, index: _AlwaysDying([], None))
+    with pytest.warns(RuntimeWarning, match="restarting"):
+        with pytest.raises(RolloutWorkerError) as error:
+            RolloutEngine(factor_sets, backend="threads", workers=2)
+    message = str(error.value)
+    assert f"died {MAX_DEATHS_IN_A_ROW} times in a row" in message
+    assert "owns variations [0, 2] of 4" in message and "killed by SIGKILL" in message
