@@ -3,8 +3,10 @@
 - :mod:`cc_drake.rollout.engine`: :class:`RolloutEngine` (one plan or a batch on N
   variations, backends serial/threads/processes/ray, dead workers restarted),
   :class:`RolloutResult`, :func:`simulate`.
-- :mod:`cc_drake.rollout.workers`: a worker's :class:`Shard` of variations and the ways
-  to run it (:class:`LocalWorker`, :class:`ProcessWorker`).
+- :mod:`cc_drake.rollout.workers`: a worker's :class:`Shard` of variations, the ways to
+  run it (:class:`LocalWorker`, :class:`ProcessWorker`) and the typed requests a worker
+  answers (:class:`WarmUp`, :class:`RunPlans`, :class:`Begin`, :class:`StepKnot`,
+  :class:`Episodes`).
 - :mod:`cc_drake.rollout.ray_actors`: the ``"ray"`` backend's workers, Ray actors.
 - :mod:`cc_drake.rollout.ray_session`: Ray itself, optional (``pip install
   'cc-drake[ray]'``): :class:`RaySession` connects to a cluster or starts Ray here; the
@@ -33,9 +35,15 @@ from cc_drake.rollout.ray_session import (
     import_ray,
 )
 from cc_drake.rollout.workers import (
+    Begin,
+    Episodes,
     LocalWorker,
     ProcessWorker,
+    Request,
+    RunPlans,
     Shard,
+    StepKnot,
+    WarmUp,
     WorkerDied,
     describe_exit,
     this_process,
@@ -45,14 +53,20 @@ __all__ = [
     "BACKENDS",
     "MAX_DEATHS_IN_A_ROW",
     "RAY_MISSING",
+    "Begin",
+    "Episodes",
     "LocalWorker",
     "ProcessWorker",
     "RaySession",
     "RayWorker",
+    "Request",
     "RolloutEngine",
     "RolloutResult",
     "RolloutWorkerError",
+    "RunPlans",
     "Shard",
+    "StepKnot",
+    "WarmUp",
     "WorkerDied",
     "check_address",
     "check_ray_capacity",

@@ -49,7 +49,17 @@ from cc_drake.episode import ACTION_DIM, CUBE_POSITION, HORIZON, NUM_FRAMES, val
 from cc_drake.factors import Factors
 from cc_drake.rollout.ray_actors import RayWorker, check_ray_capacity
 from cc_drake.rollout.ray_session import RAY_MISSING
-from cc_drake.rollout.workers import LocalWorker, ProcessWorker, WorkerDied
+from cc_drake.rollout.workers import (
+    Begin,
+    Episodes,
+    LocalWorker,
+    ProcessWorker,
+    Request,
+    RunPlans,
+    StepKnot,
+    WarmUp,
+    WorkerDied,
+)
 
 BACKENDS = ("serial", "threads", "processes", "ray")
 MAX_DEATHS_IN_A_ROW = 3
@@ -170,10 +180,10 @@ class RolloutEngine:
         self._workers = [self._NewWorker(w) for w in range(self.workers)]
         self._deaths = [0] * self.workers
         self._replay = [False] * self.workers
-        self._knot_calls: list[tuple[str, tuple]] = []  # since begin(), replayed on restart
+        self._knot_requests: list[Request] = []  # since begin(), sent again on a restart
         self._pool = ThreadPoolExecutor(self.workers) if self.workers > 1 else None
         self._closed = False
-        self._Map("warm_up")
+        self._Map(WarmUp())
 
     def __enter__(self) -> RolloutEngine:
         return self
@@ -205,15 +215,15 @@ class RolloutEngine:
             return RayWorker(shard, self._config)
         return LocalWorker(shard, self._config)
 
-    def _Call(self, index: int, method: str, args: tuple):
-        """``method(*args)`` on worker ``index``, restarting it while it dies."""
+    def _Call(self, index: int, request: Request):
+        """``request``'s answer from worker ``index``, restarting the worker while it dies."""
         while True:
             try:
                 if self._replay[index]:  # a restarted worker: redo the knots so far
-                    for past_method, past_args in self._knot_calls:
-                        self._workers[index].call(past_method, *past_args)
+                    for past in self._knot_requests:
+                        self._workers[index].call(past)
                     self._replay[index] = False
-                value = self._workers[index].call(method, *args)
+                value = self._workers[index].call(request)
             except WorkerDied as death:
                 self._Restart(index, death.how)
                 continue
@@ -241,16 +251,16 @@ class RolloutEngine:
         )
         old.close()
         self._workers[index] = self._NewWorker(index)
-        self._replay[index] = bool(self._knot_calls)
+        self._replay[index] = bool(self._knot_requests)
 
-    def _Map(self, method: str, *args) -> list:
-        """Calls ``method(*args)`` on every worker (in parallel); results in worker order."""
+    def _Map(self, request: Request) -> list:
+        """Sends ``request`` to every worker (in parallel); the answers in worker order."""
         if self._closed:
             raise RuntimeError("RolloutEngine is closed")
         indices = range(self.workers)
         if self._pool is None:
-            return [self._Call(index, method, args) for index in indices]
-        return list(self._pool.map(lambda index: self._Call(index, method, args), indices))
+            return [self._Call(index, request) for index in indices]
+        return list(self._pool.map(lambda index: self._Call(index, request), indices))
 
     def _Gather(self, per_worker: list[list]) -> list:
         """Per-worker lists (in shard order) -> one list in variation order."""
@@ -270,8 +280,8 @@ class RolloutEngine:
             P results, each over the N variations in ``factor_sets`` order.
         """
         plans = validate_plans(plans)
-        self._knot_calls = []
-        per_worker = self._Map("run", plans)
+        self._knot_requests = []
+        per_worker = self._Map(RunPlans(plans))
         results = []
         for p in range(len(plans)):
             episodes = self._Gather([worker_result[p] for worker_result in per_worker])
@@ -280,9 +290,9 @@ class RolloutEngine:
 
     def begin(self) -> None:
         """Starts a knot-by-knot episode on every variation (for RL)."""
-        self._knot_calls = []
-        self._Map("begin")
-        self._knot_calls.append(("begin", ()))
+        self._knot_requests = []
+        self._Map(Begin())
+        self._knot_requests.append(Begin())
 
     def step_knot(self, knot: int, action) -> np.ndarray:
         """Applies one 9-D action in [-1, 1] to every variation for knot ``knot``.
@@ -297,13 +307,14 @@ class RolloutEngine:
             raise ValueError(f"action: must be {ACTION_DIM} finite numbers, got {action!r}")
         if np.any(np.abs(action) > 1.0):
             raise ValueError(f"action: {action.tolist()} has entries outside [-1, 1]")
-        per_worker = self._Map("step_knot", int(knot), action)
-        self._knot_calls.append(("step_knot", (int(knot), action)))
+        request = StepKnot(int(knot), action)
+        per_worker = self._Map(request)
+        self._knot_requests.append(request)
         return np.array(self._Gather([list(states) for states in per_worker]))
 
     def episodes(self) -> RolloutResult:
         """The episodes run since :meth:`begin`, as a result."""
-        return _Collect(self._Gather(self._Map("episodes")))
+        return _Collect(self._Gather(self._Map(Episodes())))
 
 
 def _Collect(episodes: list) -> RolloutResult:

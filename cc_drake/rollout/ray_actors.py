@@ -10,7 +10,7 @@ plans go to the actors and episodes come back through Ray's object store.
 from __future__ import annotations
 
 from cc_drake.rollout.ray_session import death_summary, ensure_ray, import_ray
-from cc_drake.rollout.workers import Shard, WorkerDied
+from cc_drake.rollout.workers import Answer, Request, Shard, WorkerDied
 
 __all__ = ["RayWorker", "check_ray_capacity"]
 
@@ -52,10 +52,10 @@ class RayWorker:
                 self._where = "Ray actor, process unknown"
         return self._where
 
-    def call(self, method: str, *args):
+    def call(self, request: Request[Answer]) -> Answer:
         exceptions = self._ray.exceptions
         try:
-            value = self._ray.get(getattr(self._actor, method).remote(*args))
+            value = self._ray.get(self._actor.serve.remote(request))
         except exceptions.RayTaskError as error:
             raise RuntimeError(f"rollout worker actor failed: {error.cause!r}") from None
         except (exceptions.RayActorError, exceptions.WorkerCrashedError,

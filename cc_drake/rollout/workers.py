@@ -1,7 +1,13 @@
 """The workers of the rollout engine: a shard of variations and the ways to run it.
 
 A worker owns a :class:`Shard` (some of the engine's variations, built lazily, once)
-and answers ``call(method, *args)`` with the result of ``Shard.method(*args)``:
+and answers ``call(request)`` with what the request asks of the shard. The requests are
+small frozen dataclasses, one per thing a shard does (:class:`WarmUp`, :class:`RunPlans`,
+:class:`Begin`, :class:`StepKnot`, :class:`Episodes`); each knows the one ``Shard``
+method it calls (``apply``), so no method name travels as a string, and a request goes
+as it is through a pipe or to a Ray actor. Arrays in a request are read-only copies: the
+engine keeps a knot-by-knot episode's requests and sends them again, unchanged, to a
+restarted worker. The workers:
 
 - :class:`LocalWorker`: the shard in this process (the "serial" and "threads" backends);
 - :class:`ProcessWorker`: the shard in a spawned process, requests through a pipe;
@@ -16,18 +22,25 @@ death) is a ``RuntimeError`` and is not retried.
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import signal
 import socket
 import threading
 from collections.abc import Sequence
+from typing import TYPE_CHECKING, Protocol, TypeVar
 
 import numpy as np
 
 from cc_drake.factors import Factors
 
-__all__ = ["LocalWorker", "ProcessWorker", "Shard", "WorkerDied", "describe_exit",
-           "this_process"]
+if TYPE_CHECKING:
+    from cc_drake.scene.variation import Episode
+
+__all__ = ["Begin", "Episodes", "LocalWorker", "ProcessWorker", "Request", "RunPlans", "Shard",
+           "StepKnot", "WarmUp", "WorkerDied", "describe_exit", "this_process"]
+
+Answer = TypeVar("Answer", covariant=True)
 
 
 class WorkerDied(Exception):
@@ -82,8 +95,81 @@ class Shard:
             states.append(variation.current_cube_state())
         return np.array(states)
 
-    def episodes(self) -> list:
+    def episodes(self) -> list[Episode]:
         return [variation.episode() for variation in self._Variations()]
+
+    def serve(self, request: Request[Answer]) -> Answer:
+        """What ``request`` asks of this shard (a Ray actor's one remote method)."""
+        return request.apply(self)
+
+
+class Request(Protocol[Answer]):
+    """A call on a worker's shard: ``apply(shard)`` runs it there and gives the answer."""
+
+    def apply(self, shard: Shard) -> Answer: ...
+
+
+def _ReadOnlyCopy(array) -> np.ndarray:
+    """A float copy that can not be changed: a request sent again to a restarted worker
+    must carry what it carried the first time, whatever the caller did to its array."""
+    copy = np.array(array, dtype=float)
+    copy.flags.writeable = False
+    return copy
+
+
+@dataclasses.dataclass(frozen=True)
+class WarmUp:
+    """Build the shard's variations (the engine's first call); answers how many."""
+
+    def apply(self, shard: Shard) -> int:
+        return shard.warm_up()
+
+
+@dataclasses.dataclass(frozen=True, eq=False)  # eq=False: arrays have no single truth value
+class RunPlans:
+    """Run every plan on every variation of the shard; answers episodes [plan][variation].
+
+    plans: (P, 6, 9) actions in [-1, 1], validated by the engine.
+    """
+
+    plans: np.ndarray
+
+    def __post_init__(self):
+        object.__setattr__(self, "plans", _ReadOnlyCopy(self.plans))
+
+    def apply(self, shard: Shard) -> list[list[Episode]]:
+        return shard.run(self.plans)
+
+
+@dataclasses.dataclass(frozen=True)
+class Begin:
+    """Start a knot-by-knot episode on every variation of the shard."""
+
+    def apply(self, shard: Shard) -> None:
+        shard.begin()
+
+
+@dataclasses.dataclass(frozen=True, eq=False)  # eq=False: arrays have no single truth value
+class StepKnot:
+    """Apply ``action`` (9,) in [-1, 1] for knot ``knot`` (0-5) to every variation of the
+    shard; answers their cube states (n, 13) at the end of the knot."""
+
+    knot: int
+    action: np.ndarray
+
+    def __post_init__(self):
+        object.__setattr__(self, "action", _ReadOnlyCopy(self.action))
+
+    def apply(self, shard: Shard) -> np.ndarray:
+        return shard.step_knot(self.knot, self.action)
+
+
+@dataclasses.dataclass(frozen=True)
+class Episodes:
+    """The episodes run since :class:`Begin`, one per variation of the shard."""
+
+    def apply(self, shard: Shard) -> list[Episode]:
+        return shard.episodes()
 
 
 class LocalWorker:
@@ -93,8 +179,8 @@ class LocalWorker:
         self._shard = Shard(factor_sets, config)
         self.where = "this process"
 
-    def call(self, method: str, *args):
-        return getattr(self._shard, method)(*args)
+    def call(self, request: Request[Answer]) -> Answer:
+        return self._shard.serve(request)
 
     def close(self) -> None:
         pass
@@ -113,15 +199,14 @@ def describe_exit(exitcode: int | None) -> str:
 
 
 def _ProcessMain(connection, factor_sets, config) -> None:
-    """A worker process: builds its shard, then serves (method, args) requests."""
+    """A worker process: builds its shard, then serves requests until it receives None."""
     shard = Shard(factor_sets, config)
     while True:
         request = connection.recv()
         if request is None:
             break
-        method, args = request
         try:
-            connection.send(("ok", getattr(shard, method)(*args)))
+            connection.send(("ok", shard.serve(request)))
         except Exception as error:  # noqa: BLE001 (sent back and raised in the parent)
             connection.send(("error", f"{type(error).__name__}: {error}"))
     connection.close()
@@ -141,10 +226,10 @@ class ProcessWorker:
         self.pid = self._process.pid
         self.where = f"pid {self.pid}"
 
-    def call(self, method: str, *args):
+    def call(self, request: Request[Answer]) -> Answer:
         with self._lock:
             try:
-                self._connection.send((method, args))
+                self._connection.send(request)
                 status, value = self._connection.recv()
             except (EOFError, OSError):
                 self._process.join(timeout=5)
