@@ -50,7 +50,7 @@ def run(args: argparse.Namespace) -> int:
         figures["rollout"] = run_rollout_bench(plans=args.plans, variations=args.variations)
         print(format_rollout_bench(figures["rollout"]), flush=True)
     if args.part in ("all", "scoring"):
-        from cc_drake.scoring.bench import format_scoring_bench, run_scoring_bench
+        from cc_drake.bench import format_scoring_bench, run_scoring_bench
 
         figures["scoring"] = run_scoring_bench(repeats=args.repeats)
         print(format_scoring_bench(figures["scoring"]), flush=True)

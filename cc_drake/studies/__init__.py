@@ -1,1 +1,1 @@
-"""Studies that chose the defaults (time step, contact model): code, so that they reproduce."""
+"""Studies that chose the defaults (time step, contact model, γ): code, so that they reproduce."""

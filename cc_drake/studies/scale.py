@@ -35,11 +35,11 @@ built in all)."""
 
 def side_by_side(*, variations: int = 8, plans: int = 4, rounds: int = 3, seed: int = 0) -> dict:
     """Episodes/s of "processes" and "ray" at 2 workers, batches interleaved (medians)."""
-    from cc_drake.bench import _bench_factor_sets
+    from cc_drake.bench import bench_factor_sets
     from cc_drake.rollout import RaySession, RolloutEngine
 
     batch = np.random.default_rng(seed).uniform(-1.0, 1.0, (plans, 6, 9))
-    factor_sets = _bench_factor_sets(variations)
+    factor_sets = bench_factor_sets(variations)
     times: dict[str, list[float]] = {"processes": [], "ray": []}
     with RaySession(num_cpus=2), \
             RolloutEngine(factor_sets, backend="processes", workers=2) as processes, \
@@ -146,9 +146,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--score-per-plan", type=float, default=0.055,
                         help="scoring seconds per plan at 20 + 20 objects (docs/scoring.md)")
     args = parser.parse_args(argv)
-    from cc_drake.bench import _single_core
+    from cc_drake.bench import single_core_figures
 
-    single = _single_core(np.random.default_rng(0).uniform(-1.0, 1.0, (3, 6, 9)))
+    single = single_core_figures(np.random.default_rng(0).uniform(-1.0, 1.0, (3, 6, 9)))
     print(f"one core: episode {single['episode_ms']:.1f} ms, build {single['build_ms']:.1f} ms",
           flush=True)
     rollout = side_by_side()

@@ -7,7 +7,7 @@ from tslearn.barycenters.softdtw import _acc_softdtw_func as tslearn_objective
 
 from cc_drake.scoring import TimeSeriesKMeansClustering
 from cc_drake.scoring.barycenter import barycenter_objective, soft_dtw_barycenter
-from cc_drake.scoring.bench import synthetic_trajectories
+from cc_drake.scoring.synthetic import synthetic_trajectories
 
 
 def _trajectory_sets(seed, n_per_group=5):

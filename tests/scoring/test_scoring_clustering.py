@@ -13,7 +13,7 @@ from cc_drake.scoring import (
     map_clusters_to_groups,
     soft_dtw_divergence_matrix,
 )
-from cc_drake.scoring.bench import synthetic_trajectories
+from cc_drake.scoring.synthetic import synthetic_trajectories
 
 
 def _brute_force_pair(D):

@@ -13,8 +13,8 @@ from cc_drake.scoring import (
     soft_dtw_matrix,
     soft_dtw_matrix_and_cross,
 )
-from cc_drake.scoring.bench import synthetic_trajectories
 from cc_drake.scoring.divergence import _exp_nonpositive, _soft_dtw_log_domain
+from cc_drake.scoring.synthetic import synthetic_trajectories
 
 
 @pytest.mark.parametrize("length", [1, 2, 17, 60])

@@ -14,7 +14,7 @@ from cc_drake.scoring import (
     ScoreResult,
     soft_dtw_divergence_matrix,
 )
-from cc_drake.scoring.bench import synthetic_trajectories
+from cc_drake.scoring.synthetic import synthetic_trajectories
 
 
 def _draw(seed, n_per_group=6, every=4, **kwargs):

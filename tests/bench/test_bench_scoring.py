@@ -1,32 +1,8 @@
-"""The benchmark, the γ study and their synthetic trajectories."""
+"""The scoring benchmark: ours against the original's recipe, what it writes and prints."""
 
-import numpy as np
 import pytest
 
-from cc_drake.scoring.bench import (
-    format_gamma_study,
-    format_scoring_bench,
-    run_gamma_study,
-    run_scoring_bench,
-    synthetic_trajectories,
-)
-
-
-def test_synthetic_trajectories_are_reproducible_cube_paths_in_metres():
-    X, z = synthetic_trajectories(4, rng=np.random.default_rng(0))
-    again, _ = synthetic_trajectories(4, rng=np.random.default_rng(0))
-    np.testing.assert_array_equal(X, again)
-    assert X.shape == (8, 198, 3) and z.tolist() == [0] * 4 + [1] * 4
-    moved = np.linalg.norm(X[:, -10:].mean(axis=1) - X[:, :10].mean(axis=1), axis=1)
-    assert np.all((moved[:4] > 0.035) & (moved[:4] < 0.155))  # light: 40-150 mm
-    assert np.all((moved[4:] > 0.003) & (moved[4:] < 0.045))  # heavy: 5-40 mm
-    np.testing.assert_allclose(X[:, 0, 2], 0.0325, atol=3e-3)  # resting on the table
-
-
-def test_null_case_draws_both_halves_from_one_group():
-    X, _ = synthetic_trajectories(20, rng=np.random.default_rng(1), same_groups=True)
-    moved = np.linalg.norm(X[:, -1] - X[:, 0], axis=1)
-    assert np.all(moved > 0.035)
+from cc_drake.bench import format_scoring_bench, run_scoring_bench
 
 
 def test_format_scoring_bench_shows_the_recipes_and_the_verdict():
@@ -39,25 +15,11 @@ def test_format_scoring_bench_shows_the_recipes_and_the_verdict():
               "targets": {"ours_ms_at_most": 100.0, "speedup_at_least": 15.0},
               "meets_targets": True}
     text = format_scoring_bench(result)
+    assert text.splitlines()[1].split()[5:8] == ["f1", "silhouette", "reward"]
     assert "1500.0" in text and "1440.0" in text and "48.0" in text and "30.0x" in text
     assert "690.0" in text and "2.1x cpu faster" in text
     assert text.endswith("met")
     assert "NOT met" in format_scoring_bench({**result, "meets_targets": False})
-
-
-@pytest.mark.slow  # ~9 s, mostly tslearn compiling its DTW (the regime reference)
-def test_gamma_study_in_millimetres_equals_the_study_in_metres():
-    study = run_gamma_study(seeds=range(2), gammas=(1e-3, 0.5), variants={"amplitude": {}},
-                            downsamples=(1, 2), original_seeds=())
-    metres, millimetres = study["units"]["metres"], study["units"]["millimetres"]
-    assert millimetres["f1"] == pytest.approx(metres["f1"], abs=1e-9)
-    assert millimetres["silhouette"] == pytest.approx(metres["silhouette"], abs=1e-9)
-    assert [row["gamma"] for row in study["scores"]] == [1e-3, 0.5]
-    regime = study["regime"]
-    assert regime[0]["rho_dtw"] > regime[1]["rho_dtw"]  # small γ behaves like hard DTW
-    assert regime[1]["rho_lockstep"] > 0.99  # γ = 0.5 m²: a lockstep sum
-    text = format_gamma_study(study)
-    assert "| 0.001 |" in text and "ρ with DTW cost" in text
 
 
 @pytest.mark.slow  # the original recipe: ~15 s with tslearn's first-use compilation
