@@ -13,7 +13,7 @@ so a cluster needs no shared file system: a task gets the files of its seed fold
 (checkpoint, scenario, a planner's snapshot) as arguments, runs ``run_item`` in a scratch
 copy of that folder on its node, and after every iteration sends the files that changed
 (a :class:`FolderMirror`) to a queue actor on the driver's node; the driver writes them
-with :func:`~cc_drake.experiment.files.write_bytes_atomic`, ``checkpoint.json`` after
+with :func:`~cc_drake.files.write_bytes_atomic`, ``checkpoint.json`` after
 the files it refers to and ``manifest.json`` last. A task whose worker or node dies is
 resubmitted from the files the driver holds, so it loses at most the iteration in flight;
 after :data:`MAX_DEATHS_IN_A_ROW` deaths with no iteration between, the run stops with an
@@ -32,7 +32,7 @@ from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
-from cc_drake.experiment.files import write_bytes_atomic
+from cc_drake.files import write_bytes_atomic
 
 __all__ = ["EXECUTORS", "MAX_DEATHS_IN_A_ROW", "FolderMirror", "LocalExecutor", "RayExecutor",
            "apply_changes", "make_executor"]
@@ -130,7 +130,7 @@ def apply_changes(directory: Path, changes: dict[str, Any]) -> None:
 
 def _RemoteCell(run_item: RunItem, item, files: dict[str, bytes], queue, key) -> tuple:
     """The body of a Ray task: ``run_item`` in a scratch copy of the seed's folder."""
-    from cc_drake.rollout_workers import this_process
+    from cc_drake.rollout import this_process
 
     queue.put(("start", key, this_process()))
     scratch = Path(tempfile.mkdtemp(prefix="cc-drake-cell-"))
@@ -152,12 +152,12 @@ class RayExecutor:
     """Items as Ray tasks of ``cpus_per_cell`` CPUs; the driver writes every file.
 
     address: None starts Ray on this machine; "auto" or "HOST:PORT" joins a cluster
-    (see :class:`cc_drake.distributed.RaySession`).
+    (see :class:`cc_drake.rollout.RaySession`).
     """
 
     def __init__(self, *, address: str | None = None, cpus_per_cell: int = 1,
                  quiet: bool = False):
-        from cc_drake.distributed import RaySession, import_ray
+        from cc_drake.rollout import RaySession, import_ray
 
         import_ray()
         if isinstance(cpus_per_cell, bool) or not isinstance(cpus_per_cell, int) \
@@ -260,7 +260,7 @@ class _RayRun:
                 yield index, row
 
     def _Died(self, index: int, error) -> None:
-        from cc_drake.distributed import death_summary
+        from cc_drake.rollout import death_summary
 
         item, how = self.items[index], death_summary(error)
         self.deaths[index] += 1

@@ -17,7 +17,7 @@ Backends:
 - ``"processes"``: one spawned process per worker, each building its own
   diagrams (they can not be pickled); plans go in and arrays come out
   through pipes.
-- ``"ray"``: one Ray actor per worker (:mod:`cc_drake.distributed`), on this
+- ``"ray"``: one Ray actor per worker (:mod:`cc_drake.rollout.ray_actors`), on this
   machine or on a cluster; needs ``pip install 'cc-drake[ray]'``. Ray is
   imported only for this backend; without a running Ray the engine starts a
   local one (``ray.init(address=...)`` first to use a cluster).
@@ -47,7 +47,19 @@ import numpy as np
 
 from cc_drake.episode import ACTION_DIM, CUBE_POSITION, HORIZON, NUM_FRAMES, validate_plan
 from cc_drake.factors import Factors
-from cc_drake.rollout_workers import LocalWorker, ProcessWorker, WorkerDied
+from cc_drake.rollout.ray_actors import RayWorker, check_ray_capacity
+from cc_drake.rollout.ray_session import RAY_MISSING
+from cc_drake.rollout.workers import (
+    Begin,
+    Episodes,
+    LocalWorker,
+    ProcessWorker,
+    Request,
+    RunPlans,
+    StepKnot,
+    WarmUp,
+    WorkerDied,
+)
 
 BACKENDS = ("serial", "threads", "processes", "ray")
 MAX_DEATHS_IN_A_ROW = 3
@@ -133,8 +145,6 @@ def _validate_backend(backend: str, workers: int | None) -> int:
     if backend not in BACKENDS:
         raise ValueError(f"backend: {backend!r} is unknown; choose one of {list(BACKENDS)}")
     if backend == "ray" and importlib.util.find_spec("ray") is None:
-        from cc_drake.distributed import RAY_MISSING
-
         raise ValueError(f"backend 'ray': {RAY_MISSING}")
     if workers is None:
         return 1 if backend == "serial" else max(1, os.cpu_count() or 1)
@@ -166,16 +176,14 @@ class RolloutEngine:
         self._owner = [i % self.workers for i in range(len(self.factor_sets))]
         self._context = multiprocessing.get_context("spawn") if backend == "processes" else None
         if backend == "ray":
-            from cc_drake.distributed.actors import check_ray_capacity
-
             check_ray_capacity(self.workers)
         self._workers = [self._NewWorker(w) for w in range(self.workers)]
         self._deaths = [0] * self.workers
         self._replay = [False] * self.workers
-        self._knot_calls: list[tuple[str, tuple]] = []  # since begin(), replayed on restart
+        self._knot_requests: list[Request] = []  # since begin(), sent again on a restart
         self._pool = ThreadPoolExecutor(self.workers) if self.workers > 1 else None
         self._closed = False
-        self._Map("warm_up")
+        self._Map(WarmUp())
 
     def __enter__(self) -> RolloutEngine:
         return self
@@ -204,20 +212,18 @@ class RolloutEngine:
         if self.backend == "processes":
             return ProcessWorker(shard, self._config, context=self._context)
         if self.backend == "ray":
-            from cc_drake.distributed.actors import RayWorker
-
             return RayWorker(shard, self._config)
         return LocalWorker(shard, self._config)
 
-    def _Call(self, index: int, method: str, args: tuple):
-        """``method(*args)`` on worker ``index``, restarting it while it dies."""
+    def _Call(self, index: int, request: Request):
+        """``request``'s answer from worker ``index``, restarting the worker while it dies."""
         while True:
             try:
                 if self._replay[index]:  # a restarted worker: redo the knots so far
-                    for past_method, past_args in self._knot_calls:
-                        self._workers[index].call(past_method, *past_args)
+                    for past in self._knot_requests:
+                        self._workers[index].call(past)
                     self._replay[index] = False
-                value = self._workers[index].call(method, *args)
+                value = self._workers[index].call(request)
             except WorkerDied as death:
                 self._Restart(index, death.how)
                 continue
@@ -245,16 +251,16 @@ class RolloutEngine:
         )
         old.close()
         self._workers[index] = self._NewWorker(index)
-        self._replay[index] = bool(self._knot_calls)
+        self._replay[index] = bool(self._knot_requests)
 
-    def _Map(self, method: str, *args) -> list:
-        """Calls ``method(*args)`` on every worker (in parallel); results in worker order."""
+    def _Map(self, request: Request) -> list:
+        """Sends ``request`` to every worker (in parallel); the answers in worker order."""
         if self._closed:
             raise RuntimeError("RolloutEngine is closed")
         indices = range(self.workers)
         if self._pool is None:
-            return [self._Call(index, method, args) for index in indices]
-        return list(self._pool.map(lambda index: self._Call(index, method, args), indices))
+            return [self._Call(index, request) for index in indices]
+        return list(self._pool.map(lambda index: self._Call(index, request), indices))
 
     def _Gather(self, per_worker: list[list]) -> list:
         """Per-worker lists (in shard order) -> one list in variation order."""
@@ -274,8 +280,8 @@ class RolloutEngine:
             P results, each over the N variations in ``factor_sets`` order.
         """
         plans = validate_plans(plans)
-        self._knot_calls = []
-        per_worker = self._Map("run", plans)
+        self._knot_requests = []
+        per_worker = self._Map(RunPlans(plans))
         results = []
         for p in range(len(plans)):
             episodes = self._Gather([worker_result[p] for worker_result in per_worker])
@@ -284,9 +290,9 @@ class RolloutEngine:
 
     def begin(self) -> None:
         """Starts a knot-by-knot episode on every variation (for RL)."""
-        self._knot_calls = []
-        self._Map("begin")
-        self._knot_calls.append(("begin", ()))
+        self._knot_requests = []
+        self._Map(Begin())
+        self._knot_requests.append(Begin())
 
     def step_knot(self, knot: int, action) -> np.ndarray:
         """Applies one 9-D action in [-1, 1] to every variation for knot ``knot``.
@@ -301,13 +307,14 @@ class RolloutEngine:
             raise ValueError(f"action: must be {ACTION_DIM} finite numbers, got {action!r}")
         if np.any(np.abs(action) > 1.0):
             raise ValueError(f"action: {action.tolist()} has entries outside [-1, 1]")
-        per_worker = self._Map("step_knot", int(knot), action)
-        self._knot_calls.append(("step_knot", (int(knot), action)))
+        request = StepKnot(int(knot), action)
+        per_worker = self._Map(request)
+        self._knot_requests.append(request)
         return np.array(self._Gather([list(states) for states in per_worker]))
 
     def episodes(self) -> RolloutResult:
         """The episodes run since :meth:`begin`, as a result."""
-        return _Collect(self._Gather(self._Map("episodes")))
+        return _Collect(self._Gather(self._Map(Episodes())))
 
 
 def _Collect(episodes: list) -> RolloutResult:
