@@ -28,7 +28,7 @@ from typing import Any
 from cc_drake.checks import is_int
 from cc_drake.experiment.config import PROFILES, profile_config
 from cc_drake.factors import FACTOR_NAMES, FACTOR_RANGES, FACTOR_UNITS
-from cc_drake.planners.cem_config import CEMConfig
+from cc_drake.planners.cem.config import CEMConfig
 from cc_drake.scoring.config import ScorerConfig
 
 __all__ = ["MAX_DEPTH", "TreeConfig", "check_value", "default_nuisance", "resolve_tree_config"]

@@ -4,15 +4,13 @@
   :func:`load_config`: what to run.
 - :func:`run_experiment`: cells x seeds -> search -> test scores -> the results folder.
 - :class:`PlanObjective`: plans -> rollouts on fit + eval objects -> rewards.
-- :class:`Planner`, :class:`SearchProblem`, :class:`SearchOutcome`,
-  :class:`IterationRow`: the interface a planner implements to plug in
-  (:class:`CEMPlanner`, ``PPOExperimentPlanner``; :func:`make_planner` picks one).
+- :func:`make_planner`: the planner of a config (:mod:`cc_drake.planners`: the planners
+  and the :class:`~cc_drake.planners.protocol.Planner` interface the runner drives them
+  by); :class:`CheckpointStore`: where a planner keeps its state for one cell and seed.
 
 See ``docs/experiments.md``.
 """
 
-from cc_drake.experiment.adapters import make_planner
-from cc_drake.experiment.cem_planner import CEMPlanner
 from cc_drake.experiment.checkpoint import CheckpointStore
 from cc_drake.experiment.config import (
     PLANNERS,
@@ -24,28 +22,16 @@ from cc_drake.experiment.config import (
     resolve_config,
 )
 from cc_drake.experiment.objective import PlanObjective
-from cc_drake.experiment.protocol import (
-    ITERATION_COLUMNS,
-    IterationRow,
-    Planner,
-    SearchOutcome,
-    SearchProblem,
-)
+from cc_drake.experiment.planner_choice import make_planner
 from cc_drake.experiment.runner import ExperimentReport, WorkItem, run_experiment
 
 __all__ = [
-    "ITERATION_COLUMNS",
     "PLANNERS",
     "PROFILES",
-    "CEMPlanner",
     "CheckpointStore",
     "ExperimentConfig",
     "ExperimentReport",
-    "IterationRow",
     "PlanObjective",
-    "Planner",
-    "SearchOutcome",
-    "SearchProblem",
     "WorkItem",
     "derived_seeds",
     "load_config",
@@ -54,4 +40,3 @@ __all__ = [
     "resolve_config",
     "run_experiment",
 ]
-

@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from cc_drake.experiment.files import read_json, write_csv_atomic, write_json_atomic
-from cc_drake.experiment.protocol import ITERATION_COLUMNS, IterationRow
+from cc_drake.planners.protocol import ITERATION_COLUMNS, IterationRow
 
 __all__ = ["CHECKPOINT_FORMAT", "CheckpointStore"]
 

@@ -51,8 +51,8 @@ from typing import Any, Optional, Union, get_args, get_origin
 import numpy as np
 
 from cc_drake.checks import is_int
-from cc_drake.planners.cem_config import CEMConfig
-from cc_drake.planners.ppo_config import PPO_PRESETS, PPOConfig
+from cc_drake.planners.cem.config import CEMConfig
+from cc_drake.planners.ppo.config import PPO_PRESETS, PPOConfig
 from cc_drake.scenarios.model import ObjectCounts
 from cc_drake.scene.config import SceneConfig, check_plant_config
 from cc_drake.scoring.config import ScorerConfig

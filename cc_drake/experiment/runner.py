@@ -50,7 +50,6 @@ from typing import Any
 import numpy as np
 import yaml
 
-from cc_drake.experiment.adapters import make_planner
 from cc_drake.experiment.checkpoint import CheckpointStore
 from cc_drake.experiment.config import ExperimentConfig, derived_seeds, run_differences
 from cc_drake.experiment.files import (
@@ -67,7 +66,7 @@ from cc_drake.experiment.manifest import (
     write_manifest,
 )
 from cc_drake.experiment.paper import cell_metadata
-from cc_drake.experiment.protocol import IterationRow, Planner
+from cc_drake.experiment.planner_choice import make_planner
 from cc_drake.experiment.results import (
     cell_folder_name,
     software_versions,
@@ -81,6 +80,7 @@ from cc_drake.experiment.seeds import (
     legacy_problems,
     results_row,
 )
+from cc_drake.planners.protocol import IterationRow, Planner
 
 __all__ = ["ExperimentReport", "WorkItem", "run_experiment", "work_items"]
 
@@ -383,7 +383,7 @@ def _run_item(item: WorkItem, *, config: ExperimentConfig, planner: Planner, bac
     """Search one cell and seed, then score its best plan on the test set.
     on_iteration(row): called after each iteration's checkpoint (by the Ray executor)."""
     from cc_drake.experiment.objective import PlanObjective
-    from cc_drake.experiment.protocol import SearchProblem
+    from cc_drake.planners.protocol import SearchProblem
     from cc_drake.rollout import RolloutEngine
     from cc_drake.scenarios import sample_object_sets
 

@@ -21,8 +21,8 @@ from cc_drake.experiment.checkpoint import CheckpointStore
 from cc_drake.experiment.config import ExperimentConfig
 from cc_drake.experiment.files import read_json
 from cc_drake.experiment.manifest import MANIFEST_NAME, Damage, check_manifest, remove_manifest
-from cc_drake.experiment.protocol import Planner
 from cc_drake.experiment.results import normalise_row
+from cc_drake.planners.protocol import Planner
 
 __all__ = ["RECOMPUTABLE", "TEST_SCORE_KEYS", "SeedAudit", "audit_seed", "check_unfinished",
            "clear_damaged", "finished_row", "legacy_problems", "results_row"]

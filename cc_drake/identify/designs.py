@@ -43,8 +43,8 @@ def _search_scenario(config: IdentifyConfig, factor: str):
 
 def _search(config: IdentifyConfig, factor: str, folder: Path, engines, bar) -> dict:
     """One CEM search (resumable); writes and returns ``folder/search.json``."""
-    from cc_drake.experiment import CEMPlanner, CheckpointStore, PlanObjective, SearchProblem
-    from cc_drake.planners import CEMConfig
+    from cc_drake.experiment import CheckpointStore, PlanObjective
+    from cc_drake.planners import CEMConfig, CEMPlanner, SearchProblem
     from cc_drake.scenarios import sample_object_sets
     from cc_drake.scoring import Scorer
 

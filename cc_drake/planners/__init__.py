@@ -1,23 +1,55 @@
 """Planners that search plans against an objective; they never build a Drake diagram.
 
-- :class:`CEM` (with :class:`CEMConfig`, :class:`CEMResult`, :class:`IterationRecord`):
-  the cross-entropy method over (6, 9) plans, numpy only.
-- ``PPOConfig``, ``PPO_PRESETS``, ``ppo_preset``: PPO's settings and named presets, from
-  :mod:`cc_drake.planners.ppo_config` (plain data: no torch); ``PPOPlanner`` from
-  :mod:`cc_drake.planners.ppo` (torch and stable-baselines3). All loaded lazily on first
-  use, so importing this package never imports torch.
+One folder per planner, each with its settings (``config``), the search itself
+(``algorithm``) and the adapter that the experiment runner drives (``adapter``), and
+beside them :mod:`cc_drake.planners.protocol`, what the runner gives a planner and gets
+back:
+
+- :mod:`cc_drake.planners.cem`: :class:`CEM` (with :class:`CEMConfig`,
+  :class:`CEMResult`, :class:`IterationRecord`), the cross-entropy method over (6, 9)
+  plans, numpy only; :class:`CEMPlanner` runs it for the runner.
+- :mod:`cc_drake.planners.random`: :class:`RandomSearch`, the control for CEM, on CEM's
+  config; :class:`RandomPlanner` runs it for the runner.
+- :mod:`cc_drake.planners.ppo`: ``PPOConfig``, ``PPO_PRESETS``, ``ppo_preset``, PPO's
+  settings and named presets (plain data: no torch); ``PPOPlanner`` (torch and
+  stable-baselines3) and its runner adapters ``PPOExperimentPlanner`` and
+  ``FrozenPPOExperimentPlanner``. All loaded lazily on first use, so importing this
+  package never imports torch.
 """
 
-from cc_drake.planners.cem import CEM, CEMConfig, CEMResult, IterationRecord
+from cc_drake.planners.cem import CEM, CEMConfig, CEMPlanner, CEMResult, IterationRecord
+from cc_drake.planners.protocol import (
+    ITERATION_COLUMNS,
+    IterationRow,
+    Planner,
+    SearchOutcome,
+    SearchProblem,
+)
+from cc_drake.planners.random import RandomPlanner, RandomSearch
 
 # PPO names stay out of __all__: a star import must not pull torch in.
-__all__ = ["CEM", "CEMConfig", "CEMResult", "IterationRecord"]
+__all__ = [
+    "CEM",
+    "ITERATION_COLUMNS",
+    "CEMConfig",
+    "CEMPlanner",
+    "CEMResult",
+    "IterationRecord",
+    "IterationRow",
+    "Planner",
+    "RandomPlanner",
+    "RandomSearch",
+    "SearchOutcome",
+    "SearchProblem",
+]
 
 _LAZY = {
-    "PPOConfig": "cc_drake.planners.ppo_config",
-    "PPO_PRESETS": "cc_drake.planners.ppo_config",
-    "ppo_preset": "cc_drake.planners.ppo_config",
-    "PPOPlanner": "cc_drake.planners.ppo",
+    "PPOConfig": "cc_drake.planners.ppo.config",
+    "PPO_PRESETS": "cc_drake.planners.ppo.config",
+    "ppo_preset": "cc_drake.planners.ppo.config",
+    "PPOPlanner": "cc_drake.planners.ppo.algorithm",
+    "PPOExperimentPlanner": "cc_drake.planners.ppo.adapter",
+    "FrozenPPOExperimentPlanner": "cc_drake.planners.ppo.adapter",
 }
 
 

@@ -10,8 +10,8 @@
   factor="mass")`` (:mod:`cc_drake.rl.registration`, which also says what SB3's
   ``n_steps`` costs here).
 
-The PPO planner built on it is :class:`cc_drake.planners.ppo.PPOPlanner`;
-:mod:`cc_drake.experiment.ppo_planner` plugs it into the experiment runner (it imports
+The PPO planner built on it is :class:`cc_drake.planners.ppo.algorithm.PPOPlanner`;
+:mod:`cc_drake.planners.ppo.adapter` plugs it into the experiment runner (it imports
 torch, so it is not imported here). See docs/ppo.md.
 """
 

@@ -20,8 +20,9 @@ import yaml
 
 from cc_drake import rollout
 from cc_drake.cli import main
-from cc_drake.experiment import ITERATION_COLUMNS, resolve_config
+from cc_drake.experiment import resolve_config
 from cc_drake.experiment.results import RESULT_COLUMNS, SUMMARY_COLUMNS
+from cc_drake.planners import ITERATION_COLUMNS
 from cc_drake.scenarios import load_scenario, sample_object_sets
 
 TINY = ["experiment", "rq1", "--factor", "mass", "--iterations", "2", "--plans", "2",

@@ -14,11 +14,8 @@ from pydrake.common.yaml import yaml_dump_typed
 
 from cc_drake.experiment import (
     PROFILES,
-    CEMPlanner,
     CheckpointStore,
-    IterationRow,
     PlanObjective,
-    SearchProblem,
     derived_seeds,
     load_config,
     make_planner,
@@ -27,6 +24,7 @@ from cc_drake.experiment import (
 from cc_drake.experiment.files import read_json, write_json_atomic
 from cc_drake.experiment.paper import paper_values
 from cc_drake.experiment.results import render_table, summarize
+from cc_drake.planners import CEMPlanner, IterationRow, SearchProblem
 from cc_drake.scene import SceneConfig
 from cc_drake.scoring import Scorer, ScorerConfig
 
@@ -309,7 +307,7 @@ def test_checkpoint_store_names_a_corrupt_file(tmp_path):
 
 
 def test_cem_planner_satisfies_the_protocol():
-    from cc_drake.experiment import Planner
+    from cc_drake.planners import Planner
 
     planner = make_planner(resolve_config(rq="rq1"))
     assert isinstance(planner, CEMPlanner) and isinstance(planner, Planner)
@@ -318,6 +316,6 @@ def test_cem_planner_satisfies_the_protocol():
 
 def test_ppo_without_its_dependencies_is_a_clear_error(monkeypatch):
     config = resolve_config(rq="rq1", planner="ppo")
-    monkeypatch.setitem(sys.modules, "cc_drake.experiment.ppo_planner", None)
+    monkeypatch.setitem(sys.modules, "cc_drake.planners.ppo.adapter", None)
     with pytest.raises(ValueError, match="planner 'ppo' needs the module"):
         make_planner(config)

@@ -11,7 +11,7 @@ from test_tables import FACTORS, line_of, positions, write_results_folder
 from cc_drake.cli import main
 from cc_drake.experiment.checkpoint import CheckpointStore
 from cc_drake.experiment.config import resolve_config
-from cc_drake.experiment.protocol import IterationRow
+from cc_drake.planners.protocol import IterationRow
 from cc_drake.viz.plots import episodes_so_far
 
 RQ1_CELLS = {f"rq1/{f}": s for f, s in zip(FACTORS, (0.95, 0.85, 0.75, 0.65, 0.55), strict=True)}

@@ -13,7 +13,7 @@ import pytest
 import torch
 
 from cc_drake.planners import CEMConfig, PPOConfig, PPOPlanner
-from cc_drake.planners.ppo_config import PPO_PRESETS, ppo_preset
+from cc_drake.planners.ppo.config import PPO_PRESETS, ppo_preset
 from cc_drake.rl import CausalCuriosityEnv
 from cc_drake.rl.synthetic import QuadraticObjective, SyntheticEngine, known_best_plan
 

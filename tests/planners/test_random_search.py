@@ -1,4 +1,4 @@
-"""Random search, the control for CEM (cc_drake.planners.random_search)."""
+"""Random search, the control for CEM (cc_drake.planners.random.algorithm)."""
 
 import json
 
@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from cc_drake.planners import CEM, CEMConfig
-from cc_drake.planners.random_search import RandomSearch
+from cc_drake.planners.random.algorithm import RandomSearch
 
 CONFIG = CEMConfig(n_plans=6, n_iterations=5, sampler="gaussian", seed=3)
 

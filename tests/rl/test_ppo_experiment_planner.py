@@ -1,4 +1,4 @@
-"""Tests of PPO as the experiment runner's planner (cc_drake.experiment.ppo_planner).
+"""Tests of PPO as the experiment runner's planner (cc_drake.planners.ppo.adapter).
 
 The adapter is driven directly with a :class:`SearchProblem`: on the Drake-free
 synthetic engine and objective for the protocol (files, resume, seeding, the reported
@@ -14,10 +14,10 @@ import pytest
 import torch
 
 from cc_drake.experiment.checkpoint import CheckpointStore
-from cc_drake.experiment.ppo_planner import PPOExperimentPlanner
-from cc_drake.experiment.protocol import ITERATION_COLUMNS, Planner, SearchProblem
-from cc_drake.planners.ppo import PPOPlanner
-from cc_drake.planners.ppo_config import ppo_preset
+from cc_drake.planners.ppo.adapter import PPOExperimentPlanner
+from cc_drake.planners.ppo.algorithm import PPOPlanner
+from cc_drake.planners.ppo.config import ppo_preset
+from cc_drake.planners.protocol import ITERATION_COLUMNS, Planner, SearchProblem
 from cc_drake.rl.synthetic import QuadraticObjective, SyntheticEngine, known_best_plan
 
 CONFIG = ppo_preset("default", n_iterations=6, episodes_per_update=2)

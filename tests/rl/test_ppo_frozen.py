@@ -10,10 +10,10 @@ import pytest
 import torch
 
 from cc_drake.experiment.checkpoint import CheckpointStore
-from cc_drake.experiment.ppo_planner import FrozenPPOExperimentPlanner, PPOExperimentPlanner
-from cc_drake.experiment.protocol import Planner, SearchProblem
-from cc_drake.planners.ppo import PPOPlanner
-from cc_drake.planners.ppo_config import ppo_preset
+from cc_drake.planners.ppo.adapter import FrozenPPOExperimentPlanner, PPOExperimentPlanner
+from cc_drake.planners.ppo.algorithm import PPOPlanner
+from cc_drake.planners.ppo.config import ppo_preset
+from cc_drake.planners.protocol import Planner, SearchProblem
 from cc_drake.rl import CausalCuriosityEnv
 from cc_drake.rl.synthetic import QuadraticObjective, SyntheticEngine, known_best_plan
 

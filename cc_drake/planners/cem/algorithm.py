@@ -45,7 +45,7 @@ from typing import Any
 
 import numpy as np
 
-from cc_drake.planners.cem_config import CEMConfig
+from cc_drake.planners.cem.config import CEMConfig
 
 __all__ = ["CEM", "CEMConfig", "CEMResult", "IterationRecord"]
 

@@ -18,9 +18,9 @@ killed and restarted run ends exactly as an uninterrupted one. Files a planner n
 besides the JSON state (e.g. a policy network) go in ``checkpoint.directory``, written
 before the ``save`` that refers to them.
 
-The planners themselves live beside this module: :mod:`cc_drake.experiment.cem_planner`
-and :mod:`cc_drake.experiment.ppo_planner`; :func:`cc_drake.experiment.adapters.make_planner`
-picks one for a config.
+The planners themselves live beside this module, one folder each with its config,
+algorithm and adapter: :mod:`cc_drake.planners.cem`, :mod:`cc_drake.planners.random`
+and :mod:`cc_drake.planners.ppo`; the experiment runner picks one for its config.
 """
 
 from __future__ import annotations

@@ -2,7 +2,7 @@
 
 This module deliberately does not use ``from __future__ import annotations``: Drake's
 ``yaml_load_typed`` reads the field types from the class, and string annotations are
-opaque to it. The planner itself is :mod:`cc_drake.planners.cem`.
+opaque to it. The algorithm itself is :mod:`cc_drake.planners.cem.algorithm`.
 """
 
 import dataclasses

@@ -1,4 +1,4 @@
-"""Random search (:mod:`cc_drake.planners.random_search`) as a planner of the experiment
+"""Random search (:mod:`cc_drake.planners.random.algorithm`) as a planner of the experiment
 runner (``cc-drake experiment --planner random``): the control for CEM.
 
 It reads CEM's section of the config (``cem.n_plans`` x ``cem.n_iterations``: the same
@@ -10,8 +10,8 @@ exactly as CEM's. The seed folder holds the same files as CEM's.
 
 from __future__ import annotations
 
-from cc_drake.experiment.cem_planner import CEMPlanner
-from cc_drake.planners.random_search import RandomSearch
+from cc_drake.planners.cem.adapter import CEMPlanner
+from cc_drake.planners.random.algorithm import RandomSearch
 
 __all__ = ["RandomPlanner"]
 
@@ -19,7 +19,7 @@ __all__ = ["RandomPlanner"]
 class RandomPlanner(CEMPlanner):
     """The runner's random search: ``search(problem, *, checkpoint, callback)``.
 
-    config: a :class:`cc_drake.planners.CEMConfig` (its budget and plan shape; the
+    config: a :class:`~cc_drake.planners.cem.config.CEMConfig` (its budget and plan shape; the
     seed is replaced by the problem's).
     """
 

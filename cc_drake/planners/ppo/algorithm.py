@@ -4,7 +4,7 @@ stable-baselines3's PPO on a :class:`cc_drake.rl.CausalCuriosityEnv`: one iterat
 one batch episode (6 knots, the same action for every object, the shared reward R at
 the end); one PPO update follows every ``episodes_per_update`` episodes. The planner
 sees only the environment, never a diagram. Settings: :class:`PPOConfig` and its
-presets (:mod:`cc_drake.planners.ppo_config`); docs/ppo.md gives the reasons.
+presets (:mod:`cc_drake.planners.ppo.config`); docs/ppo.md gives the reasons.
 
 The reported plan is an open-loop (6, 9) plan chosen on the training batch (fit + eval
 objects) only: the deterministic policy's plan (``report="policy"``) or the best of it
@@ -44,7 +44,7 @@ import numpy as np
 from stable_baselines3 import PPO
 from stable_baselines3.common.callbacks import BaseCallback
 
-from cc_drake.planners.ppo_config import HORIZON, PPO_PRESETS, PPOConfig, ppo_preset
+from cc_drake.planners.ppo.config import HORIZON, PPO_PRESETS, PPOConfig, ppo_preset
 from cc_drake.rl.env import OBSERVATIONS
 
 __all__ = [

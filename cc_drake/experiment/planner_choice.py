@@ -1,22 +1,22 @@
 """The planner of an experiment config, behind the runner's
-:class:`~cc_drake.experiment.protocol.Planner` interface: CEM, PPO, and their controls,
+:class:`~cc_drake.planners.protocol.Planner` interface: CEM, PPO, and their controls,
 random search and PPO without updates."""
 
 from __future__ import annotations
 
-from cc_drake.experiment.cem_planner import CEMPlanner
-from cc_drake.experiment.protocol import Planner
-from cc_drake.experiment.random_planner import RandomPlanner
+from cc_drake.planners.cem.adapter import CEMPlanner
+from cc_drake.planners.protocol import Planner
+from cc_drake.planners.random.adapter import RandomPlanner
 
 __all__ = ["make_planner"]
 
 
 def make_planner(config) -> Planner:
     """The planner of an :class:`~cc_drake.experiment.config.ExperimentConfig`:
-    :class:`~cc_drake.experiment.cem_planner.CEMPlanner` ("cem") or
-    :class:`~cc_drake.experiment.random_planner.RandomPlanner` ("random") on
+    :class:`~cc_drake.planners.cem.adapter.CEMPlanner` ("cem") or
+    :class:`~cc_drake.planners.random.adapter.RandomPlanner` ("random") on
     ``config.cem``;
-    :class:`~cc_drake.experiment.ppo_planner.PPOExperimentPlanner` ("ppo") or
+    :class:`~cc_drake.planners.ppo.adapter.PPOExperimentPlanner` ("ppo") or
     ``FrozenPPOExperimentPlanner`` ("ppo-frozen") on ``config.ppo``.
 
     Raises ValueError for an unknown planner, or for a PPO planner while its dependencies
@@ -30,7 +30,7 @@ def make_planner(config) -> Planner:
         raise ValueError(f"planner {config.planner!r} is unknown; choose one of cem, ppo, "
                          "random, ppo-frozen")
     try:
-        from cc_drake.experiment.ppo_planner import (
+        from cc_drake.planners.ppo.adapter import (
             FrozenPPOExperimentPlanner,
             PPOExperimentPlanner,
         )

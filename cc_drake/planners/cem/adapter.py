@@ -1,4 +1,4 @@
-"""CEM (:mod:`cc_drake.planners.cem`) as a planner of the experiment runner.
+"""CEM (:mod:`cc_drake.planners.cem.algorithm`) as a planner of the experiment runner.
 
 Each iteration: ask a batch of plans, evaluate it with the problem's objective (one
 engine call on fit + eval objects), tell CEM the rewards and the info (f1, silhouette, n_failed),
@@ -17,8 +17,9 @@ from typing import Any
 
 import numpy as np
 
-from cc_drake.experiment.protocol import IterationRow, SearchOutcome, SearchProblem
-from cc_drake.planners import CEM, CEMConfig
+from cc_drake.planners.cem.algorithm import CEM
+from cc_drake.planners.cem.config import CEMConfig
+from cc_drake.planners.protocol import IterationRow, SearchOutcome, SearchProblem
 
 __all__ = ["CEMPlanner"]
 
@@ -26,7 +27,7 @@ __all__ = ["CEMPlanner"]
 class CEMPlanner:
     """The runner's CEM: ``search(problem, *, checkpoint, callback)``.
 
-    config: :class:`cc_drake.planners.CEMConfig`; its seed is replaced by the problem's
+    config: :class:`~cc_drake.planners.cem.config.CEMConfig`; its seed is replaced by the problem's
     (derived per cell and seed).
     """
 
@@ -34,7 +35,8 @@ class CEMPlanner:
     state_key = "cem"
     """The key of the search's state in ``checkpoint.json``."""
     search_class = CEM
-    """What searches: :class:`~cc_drake.planners.CEM`, or a subclass with its interface."""
+    """What searches: :class:`~cc_drake.planners.cem.algorithm.CEM`, or a subclass with its
+    interface."""
 
     def __init__(self, config: CEMConfig):
         self.base_config = config

@@ -7,7 +7,7 @@ plan over all iterations with its scores, as CEM's. With the same :class:`CEMCon
 (n_plans x n_iterations) it evaluates as many plans as CEM, so a results table compares
 the two at equal simulation budget.
 
-:class:`RandomSearch` is :class:`~cc_drake.planners.cem.CEM` with the uniform sampler
+:class:`RandomSearch` is :class:`~cc_drake.planners.cem.algorithm.CEM` with the uniform sampler
 and no refit: the same ask/tell interface, records and JSON state (``state_dict``), so
 a resumed search draws the same plans as an uninterrupted one. An iteration record's
 ``elite_rewards`` are the batch's best ``n_elite`` rewards (kept for the same
@@ -20,8 +20,8 @@ import dataclasses
 
 import numpy as np
 
-from cc_drake.planners.cem import CEM
-from cc_drake.planners.cem_config import CEMConfig
+from cc_drake.planners.cem.algorithm import CEM
+from cc_drake.planners.cem.config import CEMConfig
 
 __all__ = ["RandomSearch", "random_search_config"]
 

@@ -1,8 +1,8 @@
 """PPO as a planner of the experiment runner (``cc-drake experiment --planner ppo``).
 
-:class:`PPOExperimentPlanner` satisfies :class:`cc_drake.experiment.protocol.Planner`,
-shaped like :class:`cc_drake.experiment.cem_planner.CEMPlanner`: it trains a
-:class:`cc_drake.planners.ppo.PPOPlanner` on a :class:`cc_drake.rl.CausalCuriosityEnv`
+:class:`PPOExperimentPlanner` satisfies :class:`cc_drake.planners.protocol.Planner`,
+shaped like :class:`cc_drake.planners.cem.adapter.CEMPlanner`: it trains a
+:class:`cc_drake.planners.ppo.algorithm.PPOPlanner` on a :class:`cc_drake.rl.CausalCuriosityEnv`
 over the problem's engine (fit + eval objects), scored by the problem's objective. One
 runner iteration is one PPO update (``episodes_per_update`` batch episodes, as one CEM
 iteration is ``n_plans`` plans); after each, a snapshot and the iteration's row go
@@ -33,8 +33,9 @@ from typing import Any
 import numpy as np
 
 from cc_drake.experiment.files import write_bytes_atomic, write_csv_atomic, write_json_atomic
-from cc_drake.experiment.protocol import IterationRow, SearchOutcome, SearchProblem
-from cc_drake.planners.ppo import POLICY_NAME, PPOConfig, PPOPlanner, resume_fields
+from cc_drake.planners.ppo.algorithm import POLICY_NAME, PPOPlanner, resume_fields
+from cc_drake.planners.ppo.config import PPOConfig
+from cc_drake.planners.protocol import IterationRow, SearchOutcome, SearchProblem
 
 __all__ = ["CURVE_NAME", "SUMMARY_NAME", "UPDATES_NAME", "FrozenPPOExperimentPlanner",
            "PPOExperimentPlanner"]
