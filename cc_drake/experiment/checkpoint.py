@@ -17,11 +17,16 @@ Layout of ``checkpoint.json``::
 from __future__ import annotations
 
 import copy
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from cc_drake.experiment.files import read_json, write_csv_atomic, write_json_atomic
+from cc_drake.experiment.files import (
+    read_json,
+    write_bytes_atomic,
+    write_csv_atomic,
+    write_json_atomic,
+)
 from cc_drake.planners.protocol import ITERATION_COLUMNS, IterationRow
 
 __all__ = ["CHECKPOINT_FORMAT", "CheckpointStore"]
@@ -30,7 +35,8 @@ CHECKPOINT_FORMAT = "cc-drake-experiment-checkpoint/1"
 
 
 class CheckpointStore:
-    """A planner's persistent state for one cell and seed, in ``directory``.
+    """A planner's persistent state for one cell and seed, in ``directory``: the
+    :class:`~cc_drake.planners.protocol.Checkpoint` a planner's search is given.
 
     identity: what the checkpoint belongs to (cell, seed, planner, derived seeds); a
     file with another identity is refused. ``rows``: the iterations saved so far.
@@ -94,6 +100,18 @@ class CheckpointStore:
     def write_csv(self) -> None:
         """Rewrite ``iterations.csv`` from the saved rows."""
         write_csv_atomic(self.csv_path, ITERATION_COLUMNS, [r.csv_values() for r in self.rows])
+
+    def write_bytes(self, name: str, data: bytes) -> Path:
+        """Write the planner's own file ``name`` (e.g. a policy snapshot), atomically."""
+        return write_bytes_atomic(self.directory / name, data)
+
+    def write_json(self, name: str, data: Any) -> Path:
+        """Write the planner's own JSON file ``name``, atomically."""
+        return write_json_atomic(self.directory / name, data)
+
+    def write_rows(self, name: str, header: Sequence[str], rows: Iterable[Sequence[Any]]) -> Path:
+        """Write the planner's own CSV file ``name``, atomically."""
+        return write_csv_atomic(self.directory / name, header, rows)
 
     def fail(self, message: str) -> ValueError:
         """A ValueError about this checkpoint file (for planners' ``check_state``)."""

@@ -16,7 +16,9 @@ iteration's :class:`IterationRow` (the runner's store writes ``checkpoint.json``
 ``checkpoint.load()``: a state (what it last saved) means resume from there, so that a
 killed and restarted run ends exactly as an uninterrupted one. Files a planner needs
 besides the JSON state (e.g. a policy network) go in ``checkpoint.directory``, written
-before the ``save`` that refers to them.
+before the ``save`` that refers to them, through the checkpoint's atomic writers
+(:class:`Checkpoint`): the runner hands a planner everything it stores, so a planner
+imports nothing of the experiment layer.
 
 The planners themselves live beside this module, one folder each with its config,
 algorithm and adapter: :mod:`cc_drake.planners.cem`, :mod:`cc_drake.planners.random`
@@ -26,14 +28,16 @@ and :mod:`cc_drake.planners.ppo`; the experiment runner picks one for its config
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 
 __all__ = [
     "ITERATION_COLUMNS",
+    "Checkpoint",
     "IterationRow",
     "Planner",
     "SearchOutcome",
@@ -150,6 +154,35 @@ class SearchOutcome:
     rows: list[IterationRow] = field(default_factory=list)
 
 
+class Checkpoint(Protocol):
+    """The ``checkpoint`` a planner's ``search`` is given: the runner's store of one cell
+    and seed. ``directory`` is the seed's folder; ``rows`` the iterations saved so far.
+    Every write replaces its file atomically (a killed run leaves the old file or the
+    new one) and raises an ``OSError`` naming the file if it fails."""
+
+    directory: Path
+    rows: list[IterationRow]
+
+    def load(self) -> dict[str, Any] | None:
+        """The planner state last saved (a copy), or None for a fresh start."""
+
+    def save(self, state: Mapping[str, Any], row: IterationRow) -> None:
+        """Record a finished iteration: its row and the planner's state after it."""
+
+    def fail(self, message: str) -> ValueError:
+        """A ValueError naming the checkpoint file, for a state the planner can not use."""
+
+    def write_bytes(self, name: str, data: bytes) -> Path:
+        """Write the planner's own file ``directory / name``."""
+
+    def write_json(self, name: str, data: Any) -> Path:
+        """Write ``data`` as JSON (non-finite floats as null) to ``directory / name``."""
+
+    def write_rows(self, name: str, header: Sequence[str],
+                   rows: Iterable[Sequence[Any]]) -> Path:
+        """Write a CSV file, ``header`` then ``rows``, to ``directory / name``."""
+
+
 @runtime_checkable
 class Planner(Protocol):
     """A search over plans that the experiment runner can drive (see the module doc)."""
@@ -166,7 +199,7 @@ class Planner(Protocol):
         self,
         problem: SearchProblem,
         *,
-        checkpoint: Any,
+        checkpoint: Checkpoint,
         callback: Callable[[IterationRow], None] | None = None,
     ) -> SearchOutcome:
         """Search, resuming from ``checkpoint.load()`` if it holds a state."""

@@ -306,6 +306,17 @@ def test_checkpoint_store_names_a_corrupt_file(tmp_path):
     assert not list(tmp_path.glob(".*.tmp"))
 
 
+def test_checkpoint_store_writes_a_planners_own_files_in_its_folder(tmp_path):
+    store = CheckpointStore(tmp_path, identity={})
+    assert store.write_bytes("state.pkl", b"\x00\x01") == tmp_path / "state.pkl"
+    store.write_json("summary.json", {"reward": math.nan, "plan": [0.5]})
+    store.write_rows("curve.csv", ["iteration", "reward"], [[0, 0.25], [1, 0.5]])
+    assert (tmp_path / "state.pkl").read_bytes() == b"\x00\x01"
+    assert read_json(tmp_path / "summary.json", what="x") == {"reward": None, "plan": [0.5]}
+    assert (tmp_path / "curve.csv").read_text() == "iteration,reward\n0,0.25\n1,0.5\n"
+    assert not list(tmp_path.glob(".*.tmp"))
+
+
 def test_cem_planner_satisfies_the_protocol():
     from cc_drake.planners import Planner
 

@@ -19,7 +19,7 @@ import numpy as np
 
 from cc_drake.planners.cem.algorithm import CEM
 from cc_drake.planners.cem.config import CEMConfig
-from cc_drake.planners.protocol import IterationRow, SearchOutcome, SearchProblem
+from cc_drake.planners.protocol import Checkpoint, IterationRow, SearchOutcome, SearchProblem
 
 __all__ = ["CEMPlanner"]
 
@@ -62,7 +62,7 @@ class CEMPlanner:
         self,
         problem: SearchProblem,
         *,
-        checkpoint,
+        checkpoint: Checkpoint,
         callback: Callable[[IterationRow], None] | None = None,
     ) -> SearchOutcome:
         """Run (or resume) CEM to ``n_iterations``; the best plan of all iterations."""

@@ -27,15 +27,13 @@ import hashlib
 import math
 import time
 from collections.abc import Callable, Mapping
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from cc_drake.experiment.files import write_bytes_atomic, write_csv_atomic, write_json_atomic
 from cc_drake.planners.ppo.algorithm import POLICY_NAME, PPOPlanner, resume_fields
 from cc_drake.planners.ppo.config import PPOConfig
-from cc_drake.planners.protocol import IterationRow, SearchOutcome, SearchProblem
+from cc_drake.planners.protocol import Checkpoint, IterationRow, SearchOutcome, SearchProblem
 
 __all__ = ["CURVE_NAME", "SUMMARY_NAME", "UPDATES_NAME", "FrozenPPOExperimentPlanner",
            "PPOExperimentPlanner"]
@@ -96,7 +94,7 @@ class PPOExperimentPlanner:
         if not (type(update) is int and 0 <= update <= self.n_iterations):
             raise ValueError(f"its PPO update {update!r} is not in [0, {self.n_iterations}]")
 
-    def search(self, problem: SearchProblem, *, checkpoint,
+    def search(self, problem: SearchProblem, *, checkpoint: Checkpoint,
                callback: Callable[[IterationRow], None] | None = None) -> SearchOutcome:
         """Train (or resume) to ``n_iterations`` updates; the reported open-loop plan."""
         from cc_drake.rl import CausalCuriosityEnv
@@ -120,7 +118,7 @@ class PPOExperimentPlanner:
         result = planner.result(env)  # + 1 batch episode: the deterministic policy
         problem.objective.sim_seconds += env.sim_seconds  # env counts from its creation
         planner.save_policy(checkpoint.directory / POLICY_NAME)
-        _write_summary(checkpoint.directory / SUMMARY_NAME, config, result,
+        _write_summary(checkpoint, config, result,
                        policy_seconds=time.perf_counter() - start, frozen=self.frozen)
         return SearchOutcome(
             best_plan=result.plan, best_reward=result.plan_reward,
@@ -133,7 +131,7 @@ class PPOExperimentPlanner:
         records = planner.learn(1)
         name = SNAPSHOT_PATTERN.format(planner.update)
         data = planner.snapshot()
-        write_bytes_atomic(checkpoint.directory / name, data)
+        checkpoint.write_bytes(name, data)
         rewards = np.array([r.reward for r in records])
         finite = np.isfinite(rewards)
         best = records[int(np.nanargmax(rewards))] if finite.any() else records[0]
@@ -150,7 +148,7 @@ class PPOExperimentPlanner:
                                  "iteration": planner.iteration, "update": planner.update,
                                  "config": resume_fields(planner.config)}}, row)
         _remove_stale(checkpoint, {"ppo": {"file": name}})
-        _write_curves(checkpoint.directory, planner)
+        _write_curves(checkpoint, planner)
         if callback is not None:
             callback(row)
 
@@ -191,18 +189,18 @@ def _remove_stale(checkpoint, state) -> None:
             path.unlink()
 
 
-def _write_curves(directory: Path, planner) -> None:
-    write_csv_atomic(directory / CURVE_NAME, CURVE_COLUMNS,
-                     [[getattr(r, k) for k in CURVE_COLUMNS] for r in planner.history])
+def _write_curves(checkpoint: Checkpoint, planner) -> None:
+    checkpoint.write_rows(CURVE_NAME, CURVE_COLUMNS,
+                          [[getattr(r, k) for k in CURVE_COLUMNS] for r in planner.history])
     if planner.updates:
         columns = list(planner.updates[0].to_dict())
-        write_csv_atomic(directory / UPDATES_NAME, columns,
-                         [list(r.to_dict().values()) for r in planner.updates])
+        checkpoint.write_rows(UPDATES_NAME, columns,
+                              [list(r.to_dict().values()) for r in planner.updates])
 
 
-def _write_summary(path: Path, config: PPOConfig, result, *, policy_seconds: float,
-                   frozen: bool) -> None:
-    write_json_atomic(path, {
+def _write_summary(checkpoint: Checkpoint, config: PPOConfig, result, *,
+                   policy_seconds: float, frozen: bool) -> None:
+    checkpoint.write_json(SUMMARY_NAME, {
         "frozen": frozen,
         "reported_plan": result.plan.tolist(),
         "reported_source": result.plan_source,
