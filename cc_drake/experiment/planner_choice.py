@@ -16,8 +16,9 @@ def make_planner(config) -> Planner:
     :class:`~cc_drake.planners.cem.adapter.CEMPlanner` ("cem") or
     :class:`~cc_drake.planners.random.adapter.RandomPlanner` ("random") on
     ``config.cem``;
-    :class:`~cc_drake.planners.ppo.adapter.PPOExperimentPlanner` ("ppo") or
-    ``FrozenPPOExperimentPlanner`` ("ppo-frozen") on ``config.ppo``.
+    :class:`~cc_drake.planners.ppo.adapter.PPOPlanner` ("ppo") or
+    :class:`~cc_drake.planners.ppo.adapter.FrozenPPOPlanner` ("ppo-frozen") on
+    ``config.ppo``.
 
     Raises ValueError for an unknown planner, or for a PPO planner while its dependencies
     (torch, stable-baselines3: the ``rl`` extra) are missing.
@@ -30,15 +31,12 @@ def make_planner(config) -> Planner:
         raise ValueError(f"planner {config.planner!r} is unknown; choose one of cem, ppo, "
                          "random, ppo-frozen")
     try:
-        from cc_drake.planners.ppo.adapter import (
-            FrozenPPOExperimentPlanner,
-            PPOExperimentPlanner,
-        )
+        from cc_drake.planners.ppo.adapter import FrozenPPOPlanner, PPOPlanner
     except ModuleNotFoundError as error:
         raise ValueError(
             f"planner {config.planner!r} needs the module {error.name!r}: install the RL "
             "extras (pip install 'cc-drake[rl]', torch CPU build first)"
         ) from None
     if config.planner == "ppo-frozen":
-        return FrozenPPOExperimentPlanner(config.ppo)
-    return PPOExperimentPlanner(config.ppo)
+        return FrozenPPOPlanner(config.ppo)
+    return PPOPlanner(config.ppo)

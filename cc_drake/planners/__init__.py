@@ -11,10 +11,13 @@ back:
 - :mod:`cc_drake.planners.random`: :class:`RandomSearch`, the control for CEM, on CEM's
   config; :class:`RandomPlanner` runs it for the runner.
 - :mod:`cc_drake.planners.ppo`: ``PPOConfig``, ``PPO_PRESETS``, ``ppo_preset``, PPO's
-  settings and named presets (plain data: no torch); ``PPOPlanner`` (torch and
-  stable-baselines3) and its runner adapters ``PPOExperimentPlanner`` and
-  ``FrozenPPOExperimentPlanner``. All loaded lazily on first use, so importing this
+  settings and named presets (plain data: no torch); ``PPO`` (torch and
+  stable-baselines3) and its runner adapters ``PPOPlanner`` and ``FrozenPPOPlanner``
+  (PPO without updates, the control). All loaded lazily on first use, so importing this
   package never imports torch.
+
+Names: the algorithm is named for itself (``CEM``, ``RandomSearch``, ``PPO``), its
+settings ``<X>Config`` and the runner's adapter ``<X>Planner``.
 """
 
 from cc_drake.planners.cem import CEM, CEMConfig, CEMPlanner, CEMResult, IterationRecord
@@ -47,9 +50,9 @@ _LAZY = {
     "PPOConfig": "cc_drake.planners.ppo.config",
     "PPO_PRESETS": "cc_drake.planners.ppo.config",
     "ppo_preset": "cc_drake.planners.ppo.config",
-    "PPOPlanner": "cc_drake.planners.ppo.algorithm",
-    "PPOExperimentPlanner": "cc_drake.planners.ppo.adapter",
-    "FrozenPPOExperimentPlanner": "cc_drake.planners.ppo.adapter",
+    "PPO": "cc_drake.planners.ppo.algorithm",
+    "PPOPlanner": "cc_drake.planners.ppo.adapter",
+    "FrozenPPOPlanner": "cc_drake.planners.ppo.adapter",
 }
 
 

@@ -10,7 +10,7 @@
   factor="mass")`` (:mod:`cc_drake.rl.registration`, which also says what SB3's
   ``n_steps`` costs here).
 
-The PPO planner built on it is :class:`cc_drake.planners.ppo.algorithm.PPOPlanner`;
+The PPO planner built on it is :class:`cc_drake.planners.ppo.algorithm.PPO`;
 :mod:`cc_drake.planners.ppo.adapter` plugs it into the experiment runner (it imports
 torch, so it is not imported here). See docs/ppo.md.
 """

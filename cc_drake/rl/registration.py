@@ -21,7 +21,7 @@ default scene then: 2 ms step with the torque hold; threads, 2 workers): a batch
 episode took 64 s (25 s of process time), so SB3's default rollout would take ~6 hours here; at a quiet
 core's ~76 ms an episode (the README's figure) it is ~341 × 40 × 76 ms / 2 ≈ 9 minutes
 (computed, not measured). Pass ``n_steps`` as a multiple of 6 sized to the budget:
-:class:`cc_drake.planners.ppo.algorithm.PPOPlanner` sets it to 6 × ``episodes_per_update``
+:class:`cc_drake.planners.ppo.algorithm.PPO` sets it to 6 × ``episodes_per_update``
 (default 5 batch episodes an update; docs/ppo.md).
 """
 

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 import torch
 
-from cc_drake.planners import CEMConfig, PPOConfig, PPOPlanner
+from cc_drake.planners import PPO, CEMConfig, PPOConfig
 from cc_drake.planners.ppo.config import PPO_PRESETS, ppo_preset
 from cc_drake.rl import CausalCuriosityEnv
 from cc_drake.rl.synthetic import QuadraticObjective, SyntheticEngine, known_best_plan
@@ -121,7 +121,7 @@ def test_bad_values_are_refused_naming_the_field(field, value, message):
 def test_an_env_with_another_observation_is_refused():
     env = synthetic_env(ppo_preset("paper"))  # "batch": 36 numbers
     with pytest.raises(ValueError, match=r"shape \(36,\), not \(7,\)"):
-        PPOPlanner(ppo_preset("default")).setup(env)
+        PPO(ppo_preset("default")).setup(env)
 
 
 # --- learning on the synthetic objective ----------------------------------------------
@@ -130,7 +130,7 @@ def test_an_env_with_another_observation_is_refused():
 def deterministic_rewards(config: PPOConfig, objective) -> list[float]:
     """The deterministic policy's reward before training and after each update."""
     env = synthetic_env(config, objective)
-    planner = PPOPlanner(config)
+    planner = PPO(config)
     planner.setup(env)
     rewards = [planner.plan_on(env)[1]]
     while planner.update < config.n_updates:
@@ -153,7 +153,7 @@ def test_the_default_configuration_improves_the_deterministic_policy():
 
 
 def test_update_records_show_where_the_policy_is():
-    planner = PPOPlanner(SMALL)
+    planner = PPO(SMALL)
     result = planner.train(synthetic_env(SMALL))
     assert [u.update for u in result.updates] == [0, 1, 2]
     assert [r.update for r in result.history] == [0, 0, 1, 1, 2, 2]
@@ -169,7 +169,7 @@ def test_the_reported_plan_is_the_best_of_the_policy_and_the_episodes():
     objective = QuadraticObjective(known_best_plan())
     for report in ("best", "policy"):
         config = dataclasses.replace(SMALL, report=report)
-        result = PPOPlanner(config).train(synthetic_env(config, objective))
+        result = PPO(config).train(synthetic_env(config, objective))
         candidates = [result.policy_reward, *(r.reward for r in result.history)]
         if report == "best":
             assert result.plan_reward == max(candidates)
@@ -186,7 +186,7 @@ def test_the_reported_plan_is_the_best_of_the_policy_and_the_episodes():
 
 @pytest.fixture(scope="module")
 def uninterrupted(tmp_path_factory):
-    planner, records = PPOPlanner(SMALL), []
+    planner, records = PPO(SMALL), []
     state_dir = tmp_path_factory.mktemp("uninterrupted")
     result = planner.train(synthetic_env(SMALL), state_dir=state_dir, callback=records.append)
     return planner, result, records, state_dir
@@ -210,7 +210,7 @@ def test_same_seed_gives_the_same_curve_and_plan_and_restores_global_state(unint
     before = np.random.get_state()[1].copy()  # noqa: NPY002
     threads = torch.get_num_threads()
     env = synthetic_env(SMALL)
-    again = PPOPlanner(SMALL)
+    again = PPO(SMALL)
     again.setup(env)
     again.learn(1)
     again.plan_on(env)  # a look at the policy mid-training changes nothing
@@ -222,7 +222,7 @@ def test_same_seed_gives_the_same_curve_and_plan_and_restores_global_state(unint
 
 def test_another_seed_gives_another_network_and_curve(uninterrupted):
     _, result, _, _ = uninterrupted
-    other = PPOPlanner(dataclasses.replace(SMALL, seed=1))
+    other = PPO(dataclasses.replace(SMALL, seed=1))
     assert curve(other.train(synthetic_env(SMALL))) != curve(result)
     weights = [parameters(p) for p in (uninterrupted[0], other)]
     assert not torch.equal(weights[0]["action_net.weight"], weights[1]["action_net.weight"])
@@ -243,17 +243,17 @@ def test_resume_equals_an_uninterrupted_run(uninterrupted, tmp_path):
         return objective(episode)
 
     with pytest.raises(Interrupt):
-        PPOPlanner(SMALL).train(synthetic_env(SMALL, interrupted), state_dir=tmp_path)
+        PPO(SMALL).train(synthetic_env(SMALL, interrupted), state_dir=tmp_path)
     with pytest.raises(ValueError, match="config"):
-        PPOPlanner(dataclasses.replace(SMALL, seed=5)).train(synthetic_env(SMALL),
+        PPO(dataclasses.replace(SMALL, seed=5)).train(synthetic_env(SMALL),
                                                             state_dir=tmp_path)
-    resumed, records = PPOPlanner(SMALL), []
+    resumed, records = PPO(SMALL), []
     resumed_result = resumed.train(synthetic_env(SMALL), state_dir=tmp_path,
                                    callback=records.append)
     assert [r.iteration for r in records] == [4, 5]
     assert_same_run(planner, result, resumed, resumed_result)
     # A finished run resumes to the same result without training again.
-    finished, records = PPOPlanner(SMALL), []
+    finished, records = PPO(SMALL), []
     assert_same_run(planner, result, finished, finished.train(
         synthetic_env(SMALL), state_dir=finished_dir, callback=records.append))
     assert records == []
@@ -272,7 +272,7 @@ def test_trains_on_real_simulations_reproducibly(preset):
     for _ in range(2):
         with CausalCuriosityEnv.from_objects(sets.fit, sets.eval, backend="serial",
                                              observation=config.observation) as env:
-            planner = PPOPlanner(config)
+            planner = PPO(config)
             result = planner.train(env)
             # The reported plan, replayed open loop on the batch, gives its reward.
             assert env.reward_fn(env.engine.run(result.plan)[0])[0] == result.plan_reward

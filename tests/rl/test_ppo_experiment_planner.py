@@ -14,8 +14,8 @@ import pytest
 import torch
 
 from cc_drake.experiment.checkpoint import CheckpointStore
-from cc_drake.planners.ppo.adapter import PPOExperimentPlanner
-from cc_drake.planners.ppo.algorithm import PPOPlanner
+from cc_drake.planners.ppo.adapter import PPOPlanner
+from cc_drake.planners.ppo.algorithm import PPO
 from cc_drake.planners.ppo.config import ppo_preset
 from cc_drake.planners.protocol import ITERATION_COLUMNS, Planner, SearchProblem
 from cc_drake.rl.synthetic import QuadraticObjective, SyntheticEngine, known_best_plan
@@ -33,7 +33,7 @@ def problem(seed: int = 11, **extra) -> SearchProblem:
 def search(directory, *, seed: int = 11, config=CONFIG):
     store = CheckpointStore(directory, identity=IDENTITY)
     rows = []
-    outcome = PPOExperimentPlanner(config).search(problem(seed), checkpoint=store,
+    outcome = PPOPlanner(config).search(problem(seed), checkpoint=store,
                                                   callback=rows.append)
     return outcome, rows
 
@@ -51,9 +51,9 @@ def without_timing(directory):
             for row in json.loads((directory / "checkpoint.json").read_text())["rows"]]
     summary = json.loads((directory / "ppo_summary.json").read_text())
     summary.pop("timing_this_session")
-    from stable_baselines3 import PPO
+    import stable_baselines3
 
-    weights = PPO.load(directory / "policy.zip", device="cpu").policy.state_dict()
+    weights = stable_baselines3.PPO.load(directory / "policy.zip", device="cpu").policy.state_dict()
     return rows, (directory / "learning_curve.csv").read_text(), summary, weights
 
 
@@ -72,10 +72,10 @@ def finished(tmp_path_factory):
 
 
 def test_satisfies_the_runners_planner_protocol():
-    planner = PPOExperimentPlanner(ppo_preset("default"))
+    planner = PPOPlanner(ppo_preset("default"))
     assert isinstance(planner, Planner)
     assert (planner.name, planner.n_iterations) == ("ppo", 10)  # one runner iteration per update
-    assert PPOExperimentPlanner(ppo_preset("paper")).n_iterations == 500
+    assert PPOPlanner(ppo_preset("paper")).n_iterations == 500
     assert planner.config(seed=4).seed == 4 and planner.settings.seed == 0  # not mutated
 
 
@@ -111,7 +111,7 @@ def test_the_reported_plan_is_chosen_on_the_training_batch_only(finished, tmp_pa
         other.mkdir()
         (other / "scenario.yaml").write_text(f"# {test}\n")
         store = CheckpointStore(other, identity=IDENTITY)
-        planner = PPOExperimentPlanner(CONFIG)
+        planner = PPOPlanner(CONFIG)
         again = planner.search(_ProblemWithTest(problem(), test), checkpoint=store)
         np.testing.assert_array_equal(again.best_plan, outcome.best_plan)
         assert again.best_reward == outcome.best_reward
@@ -137,7 +137,7 @@ def test_seeding_reproduces_the_curve_and_another_seed_changes_it(finished, tmp_
 
 def test_resume_after_a_kill_equals_an_uninterrupted_run(finished, tmp_path, monkeypatch):
     directory, outcome, _ = finished
-    snapshot, calls = PPOPlanner.snapshot, []
+    snapshot, calls = PPO.snapshot, []
 
     def killed(self):
         calls.append(1)
@@ -145,10 +145,10 @@ def test_resume_after_a_kill_equals_an_uninterrupted_run(finished, tmp_path, mon
             raise KeyboardInterrupt
         return snapshot(self)
 
-    monkeypatch.setattr(PPOPlanner, "snapshot", killed)
+    monkeypatch.setattr(PPO, "snapshot", killed)
     with pytest.raises(KeyboardInterrupt):
         search(tmp_path)
-    monkeypatch.setattr(PPOPlanner, "snapshot", snapshot)
+    monkeypatch.setattr(PPO, "snapshot", snapshot)
     assert len(json.loads((tmp_path / "checkpoint.json").read_text())["rows"]) == 1
     resumed, rows = search(tmp_path)
     assert [row.iteration for row in rows] == [1, 2]
@@ -159,7 +159,7 @@ def test_resume_after_a_kill_equals_an_uninterrupted_run(finished, tmp_path, mon
 
 def test_unusable_states_are_refused(finished):
     directory, _, _ = finished
-    planner = PPOExperimentPlanner(CONFIG)
+    planner = PPOPlanner(CONFIG)
     state = CheckpointStore(directory, identity=IDENTITY).load()
     planner.check_state(state, seed=11)
     with pytest.raises(ValueError, match="not a PPO state"):
@@ -167,7 +167,7 @@ def test_unusable_states_are_refused(finished):
     with pytest.raises(ValueError, match="PPO config"):
         planner.check_state(state, seed=12)
     with pytest.raises(ValueError, match="PPO config"):
-        PPOExperimentPlanner(dataclasses.replace(CONFIG, learning_rate=1e-4)).check_state(
+        PPOPlanner(dataclasses.replace(CONFIG, learning_rate=1e-4)).check_state(
             state, seed=11)
 
 

@@ -10,8 +10,8 @@ import pytest
 import torch
 
 from cc_drake.experiment.checkpoint import CheckpointStore
-from cc_drake.planners.ppo.adapter import FrozenPPOExperimentPlanner, PPOExperimentPlanner
-from cc_drake.planners.ppo.algorithm import PPOPlanner
+from cc_drake.planners.ppo.adapter import FrozenPPOPlanner, PPOPlanner
+from cc_drake.planners.ppo.algorithm import PPO
 from cc_drake.planners.ppo.config import ppo_preset
 from cc_drake.planners.protocol import Planner, SearchProblem
 from cc_drake.rl import CausalCuriosityEnv
@@ -39,20 +39,20 @@ def curve(directory):
 
 
 def weights(directory):
-    from stable_baselines3 import PPO
+    import stable_baselines3
 
-    return PPO.load(directory / "policy.zip", device="cpu").policy.state_dict()
+    return stable_baselines3.PPO.load(directory / "policy.zip", device="cpu").policy.state_dict()
 
 
 @pytest.fixture(scope="module")
 def both(tmp_path_factory):
     learning, frozen = (tmp_path_factory.mktemp(name) for name in ("ppo", "frozen"))
-    return (run(PPOExperimentPlanner, learning), learning,
-            run(FrozenPPOExperimentPlanner, frozen), frozen)
+    return (run(PPOPlanner, learning), learning,
+            run(FrozenPPOPlanner, frozen), frozen)
 
 
 def test_is_a_planner_of_the_runner_on_ppos_settings():
-    planner = FrozenPPOExperimentPlanner(CONFIG)
+    planner = FrozenPPOPlanner(CONFIG)
     assert isinstance(planner, Planner)
     assert (planner.name, planner.frozen, planner.n_iterations) == ("ppo-frozen", True, 3)
 
@@ -66,7 +66,7 @@ def test_first_update_equals_ppos_then_the_policy_never_moves(both):
     # The frozen policy is the freshly initialised one of the same seed.
     env = CausalCuriosityEnv(SyntheticEngine(4), reward_fn=lambda result: (0.0, {}),
                              observation=CONFIG.observation)
-    fresh = PPOPlanner(dataclasses.replace(CONFIG, seed=SEED))
+    fresh = PPO(dataclasses.replace(CONFIG, seed=SEED))
     fresh.setup(env)
     initial, final = fresh.model.policy.state_dict(), weights(frozen)
     assert all(torch.equal(initial[key], final[key]) for key in initial)
@@ -85,6 +85,6 @@ def test_a_frozen_snapshot_does_not_resume_a_learning_planner(both):
     env = CausalCuriosityEnv(SyntheticEngine(4), reward_fn=lambda result: (0.0, {}),
                              observation=CONFIG.observation)
     with pytest.raises(ValueError, match="frozen=True, not False"):
-        PPOPlanner(dataclasses.replace(CONFIG, seed=SEED)).setup(env, data)
+        PPO(dataclasses.replace(CONFIG, seed=SEED)).setup(env, data)
     with pytest.raises(ValueError, match="frozen must be True or False"):
-        PPOPlanner(CONFIG, frozen="yes")
+        PPO(CONFIG, frozen="yes")

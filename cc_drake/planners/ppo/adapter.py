@@ -1,8 +1,8 @@
 """PPO as a planner of the experiment runner (``cc-drake experiment --planner ppo``).
 
-:class:`PPOExperimentPlanner` satisfies :class:`cc_drake.planners.protocol.Planner`,
+:class:`PPOPlanner` satisfies :class:`cc_drake.planners.protocol.Planner`,
 shaped like :class:`cc_drake.planners.cem.adapter.CEMPlanner`: it trains a
-:class:`cc_drake.planners.ppo.algorithm.PPOPlanner` on a :class:`cc_drake.rl.CausalCuriosityEnv`
+:class:`cc_drake.planners.ppo.algorithm.PPO` on a :class:`cc_drake.rl.CausalCuriosityEnv`
 over the problem's engine (fit + eval objects), scored by the problem's objective. One
 runner iteration is one PPO update (``episodes_per_update`` batch episodes, as one CEM
 iteration is ``n_plans`` plans); after each, a snapshot and the iteration's row go
@@ -15,9 +15,9 @@ statistics), ``policy.zip`` and ``ppo_summary.json``. Importing this module impo
 torch and stable-baselines3 (a missing one is a ModuleNotFoundError here, before any
 simulation).
 
-:class:`FrozenPPOExperimentPlanner` (``--planner ppo-frozen``) is the control without
+:class:`FrozenPPOPlanner` (``--planner ppo-frozen``) is the control without
 learning: the same config, episodes and files, but no gradient step
-(``PPOPlanner(frozen=True)``): every episode samples the initial policy.
+(``PPO(config, frozen=True)``): every episode samples the initial policy.
 """
 
 from __future__ import annotations
@@ -31,12 +31,11 @@ from typing import Any
 
 import numpy as np
 
-from cc_drake.planners.ppo.algorithm import POLICY_NAME, PPOPlanner, resume_fields
+from cc_drake.planners.ppo.algorithm import POLICY_NAME, PPO, resume_fields
 from cc_drake.planners.ppo.config import PPOConfig
 from cc_drake.planners.protocol import Checkpoint, IterationRow, SearchOutcome, SearchProblem
 
-__all__ = ["CURVE_NAME", "SUMMARY_NAME", "UPDATES_NAME", "FrozenPPOExperimentPlanner",
-           "PPOExperimentPlanner"]
+__all__ = ["CURVE_NAME", "SUMMARY_NAME", "UPDATES_NAME", "FrozenPPOPlanner", "PPOPlanner"]
 
 SNAPSHOT_PATTERN = "ppo_state_{:06d}.pkl"
 CURVE_NAME = "learning_curve.csv"
@@ -60,10 +59,10 @@ class _ObjectiveReward:
                                      "degenerate": score.degenerate}
 
 
-class PPOExperimentPlanner:
+class PPOPlanner:
     """The runner's PPO: ``search(problem, *, checkpoint, callback)``.
 
-    config: a :class:`cc_drake.planners.PPOConfig` (e.g. ``ppo_preset("default",
+    config: a :class:`~cc_drake.planners.ppo.config.PPOConfig` (e.g. ``ppo_preset("default",
     n_iterations=...)``); its seed is replaced by the problem's (derived per cell and
     seed). ``n_iterations`` (the runner's iterations, one row each) is the number of
     PPO updates, ``config.n_iterations / config.episodes_per_update``.
@@ -71,7 +70,7 @@ class PPOExperimentPlanner:
 
     name = "ppo"
     frozen = False
-    """Whether the policy is never updated (:class:`FrozenPPOExperimentPlanner`)."""
+    """Whether the policy is never updated (:class:`FrozenPPOPlanner`)."""
 
     def __init__(self, config: PPOConfig):
         config.validate()
@@ -100,24 +99,24 @@ class PPOExperimentPlanner:
         from cc_drake.rl import CausalCuriosityEnv
 
         config = self.config(problem.seed)
-        planner = PPOPlanner(config, frozen=self.frozen)
+        ppo = PPO(config, frozen=self.frozen)
         env = CausalCuriosityEnv(problem.engine, reward_fn=_ObjectiveReward(problem.objective),
                                  observation=config.observation)
         state = checkpoint.load()
         try:
             if state is not None:
                 self.check_state(state, seed=problem.seed)
-            planner.setup(env, None if state is None else _snapshot(state, checkpoint))
+            ppo.setup(env, None if state is None else _snapshot(state, checkpoint))
         except ValueError as error:
             raise checkpoint.fail(str(error)) from None
         checkpoint.directory.mkdir(parents=True, exist_ok=True)
         _remove_stale(checkpoint, state)
-        while planner.update < self.n_iterations:
-            self._Iterate(planner, env, problem, checkpoint, callback)
+        while ppo.update < self.n_iterations:
+            self._Iterate(ppo, env, problem, checkpoint, callback)
         start = time.perf_counter()
-        result = planner.result(env)  # + 1 batch episode: the deterministic policy
+        result = ppo.result(env)  # + 1 batch episode: the deterministic policy
         problem.objective.sim_seconds += env.sim_seconds  # env counts from its creation
-        planner.save_policy(checkpoint.directory / POLICY_NAME)
+        ppo.save_policy(checkpoint.directory / POLICY_NAME)
         _write_summary(checkpoint, config, result,
                        policy_seconds=time.perf_counter() - start, frozen=self.frozen)
         return SearchOutcome(
@@ -126,17 +125,17 @@ class PPOExperimentPlanner:
             best_iteration=_update_of(result, config), rows=list(checkpoint.rows),
         )
 
-    def _Iterate(self, planner, env, problem, checkpoint, callback) -> None:
+    def _Iterate(self, ppo, env, problem, checkpoint, callback) -> None:
         start, sim, score = time.perf_counter(), env.sim_seconds, env.reward_seconds
-        records = planner.learn(1)
-        name = SNAPSHOT_PATTERN.format(planner.update)
-        data = planner.snapshot()
+        records = ppo.learn(1)
+        name = SNAPSHOT_PATTERN.format(ppo.update)
+        data = ppo.snapshot()
         checkpoint.write_bytes(name, data)
         rewards = np.array([r.reward for r in records])
         finite = np.isfinite(rewards)
         best = records[int(np.nanargmax(rewards))] if finite.any() else records[0]
         row = IterationRow(
-            iteration=planner.update - 1,
+            iteration=ppo.update - 1,
             best_reward=best.reward if finite.any() else math.nan,
             mean_reward=float(rewards[finite].mean()) if finite.any() else math.nan,
             elite_rewards=(), f1=best.f1, silhouette=best.silhouette,
@@ -145,16 +144,16 @@ class PPOExperimentPlanner:
             score_seconds=env.reward_seconds - score,
         )
         checkpoint.save({"ppo": {"file": name, "sha256": hashlib.sha256(data).hexdigest(),
-                                 "iteration": planner.iteration, "update": planner.update,
-                                 "config": resume_fields(planner.config)}}, row)
+                                 "iteration": ppo.iteration, "update": ppo.update,
+                                 "config": resume_fields(ppo.config)}}, row)
         _remove_stale(checkpoint, {"ppo": {"file": name}})
-        _write_curves(checkpoint, planner)
+        _write_curves(checkpoint, ppo)
         if callback is not None:
             callback(row)
 
 
-class FrozenPPOExperimentPlanner(PPOExperimentPlanner):
-    """PPO without updates: the episodes of :class:`PPOExperimentPlanner` (same config,
+class FrozenPPOPlanner(PPOPlanner):
+    """PPO without updates: the episodes of :class:`PPOPlanner` (same config,
     seed and budget) drawn from the initial policy, which no gradient step changes; the
     reported plan is chosen the same way (``PPOConfig.report``)."""
 
@@ -189,13 +188,13 @@ def _remove_stale(checkpoint, state) -> None:
             path.unlink()
 
 
-def _write_curves(checkpoint: Checkpoint, planner) -> None:
+def _write_curves(checkpoint: Checkpoint, ppo: PPO) -> None:
     checkpoint.write_rows(CURVE_NAME, CURVE_COLUMNS,
-                          [[getattr(r, k) for k in CURVE_COLUMNS] for r in planner.history])
-    if planner.updates:
-        columns = list(planner.updates[0].to_dict())
+                          [[getattr(r, k) for k in CURVE_COLUMNS] for r in ppo.history])
+    if ppo.updates:
+        columns = list(ppo.updates[0].to_dict())
         checkpoint.write_rows(UPDATES_NAME, columns,
-                              [list(r.to_dict().values()) for r in planner.updates])
+                              [list(r.to_dict().values()) for r in ppo.updates])
 
 
 def _write_summary(checkpoint: Checkpoint, config: PPOConfig, result, *,

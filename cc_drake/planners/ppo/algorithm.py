@@ -1,4 +1,4 @@
-"""The PPO planner (docs/design.md#planners): a policy network proposes the action of each of the 6 knots.
+"""PPO, the policy-gradient planner (docs/design.md#planners): a policy network proposes the action of each of the 6 knots.
 
 stable-baselines3's PPO on a :class:`cc_drake.rl.CausalCuriosityEnv`: one iteration is
 one batch episode (6 knots, the same action for every object, the shared reward R at
@@ -11,7 +11,7 @@ objects) only: the deterministic policy's plan (``report="policy"``) or the best
 and every training episode's plan (``report="best"``), exactly as CEM reports the best
 plan it evaluated.
 
-Without updates (``PPOPlanner(config, frozen=True)``, the control ``--planner
+Without updates (``PPO(config, frozen=True)``, the control ``--planner
 ppo-frozen``): the same episodes are collected and recorded, but SB3's ``train`` (the
 gradient steps) is skipped, so every episode samples the initial policy. Training draws
 no torch random numbers, so the frozen planner's episodes use the same noise as the
@@ -19,7 +19,7 @@ learning one's: its first update's episodes equal the learning planner's, bitwis
 
 Determinism: SB3's ``seed=`` and ``torch.set_num_threads(1)``; the same config and
 environment give bitwise the same curve, weights and plans (tested). Resuming: a
-:meth:`PPOPlanner.snapshot` holds the SB3 model (``model.save``: weights, Adam state,
+:meth:`PPO.snapshot` holds the SB3 model (``model.save``: weights, Adam state,
 counters, last observation), the global generator states SB3 draws from and the
 history; a run restarted from the last snapshot ends bitwise equal to an uninterrupted
 one (tested).
@@ -41,14 +41,14 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from stable_baselines3 import PPO
+import stable_baselines3
 from stable_baselines3.common.callbacks import BaseCallback
 
 from cc_drake.planners.ppo.config import HORIZON, PPO_PRESETS, PPOConfig, ppo_preset
 from cc_drake.rl.env import OBSERVATIONS
 
 __all__ = [
-    "PPO_PRESETS", "PPOConfig", "PPOIterationRecord", "PPOPlanner", "PPOResult",
+    "PPO", "PPO_PRESETS", "PPOConfig", "PPOIterationRecord", "PPOResult",
     "PPOUpdateRecord", "ppo_preset", "resume_fields", "rollout_policy",
 ]
 
@@ -220,7 +220,7 @@ def _policy_statistics(model, observations: np.ndarray) -> dict[str, float]:
             "mean_max": float(np.abs(mean).max())}
 
 
-class _FrozenPPO(PPO):
+class _FrozenPPO(stable_baselines3.PPO):
     """SB3's PPO without its update: rollouts are collected, the policy never moves."""
 
     def train(self) -> None:
@@ -230,16 +230,16 @@ class _FrozenPPO(PPO):
 class _Recorder(BaseCallback):
     """Records each finished episode and each update; times collection against updates."""
 
-    def __init__(self, planner: PPOPlanner):
+    def __init__(self, ppo: PPO):
         super().__init__(verbose=0)
-        self._planner = planner
+        self._ppo = ppo
         self._mark: float | None = None
         self._pending: dict[str, Any] | None = None
 
     def _Lap(self, key: str) -> None:
         now = time.perf_counter()
         if self._mark is not None:
-            self._planner.timing[key] += now - self._mark
+            self._ppo.timing[key] += now - self._mark
         self._mark = now
 
     def _FinishUpdate(self) -> None:
@@ -251,7 +251,7 @@ class _Recorder(BaseCallback):
         values = {name: float(logged.get(f"train/{name}", math.nan))
                   for name in ("approx_kl", "clip_fraction", "explained_variance")}
         observations = pending.pop("observations")
-        self._planner.updates.append(PPOUpdateRecord(
+        self._ppo.updates.append(PPOUpdateRecord(
             **pending, **values, **_policy_statistics(self.model, observations)))
 
     def _on_training_start(self) -> None:
@@ -263,15 +263,15 @@ class _Recorder(BaseCallback):
 
     def _on_step(self) -> bool:
         if self.locals["dones"][0]:
-            self._planner._Record(self.locals["infos"][0])
+            self._ppo._Record(self.locals["infos"][0])
         return True
 
     def _on_rollout_end(self) -> None:
         self._Lap("collect_seconds")
-        planner = self._planner
-        rewards = [r.reward for r in planner.history[-planner.config.episodes_per_update:]]
+        ppo = self._ppo
+        rewards = [r.reward for r in ppo.history[-ppo.config.episodes_per_update:]]
         observations = self.model.rollout_buffer.observations[-HORIZON:, 0]
-        self._pending = {"update": len(planner.updates), "reward_mean": float(np.mean(rewards)),
+        self._pending = {"update": len(ppo.updates), "reward_mean": float(np.mean(rewards)),
                          "reward_max": float(np.max(rewards)), "observations": observations,
                          **_buffer_statistics(self.model)}
 
@@ -280,11 +280,11 @@ class _Recorder(BaseCallback):
         self._FinishUpdate()
 
 
-class PPOPlanner:
+class PPO:
     """PPO over a :class:`cc_drake.rl.CausalCuriosityEnv` (or any env with its spaces).
 
-    >>> planner = PPOPlanner(ppo_preset("paper"))
-    >>> planner.config.sb3_kwargs()["n_steps"], planner.config.sb3_kwargs()["batch_size"]
+    >>> ppo = PPO(ppo_preset("paper"))
+    >>> ppo.config.sb3_kwargs()["n_steps"], ppo.config.sb3_kwargs()["batch_size"]
     (6, 6)
 
     The env's observation must be the config's (``CausalCuriosityEnv(...,
@@ -292,7 +292,7 @@ class PPOPlanner:
     checkpointing to a folder). The steps it is made of, for drivers with their own
     checkpoints: :meth:`setup` (a new model, or one restored from a :meth:`snapshot`),
     :meth:`learn` (updates), :meth:`snapshot`, :meth:`result`. SB3 draws from the global
-    Python, numpy and torch generators: the planner keeps its own states of them and
+    Python, numpy and torch generators: it keeps its own states of them and
     swaps them in only inside these methods, so the caller's generators and torch thread
     count are left as they were.
     """
@@ -301,9 +301,9 @@ class PPOPlanner:
         self.config = PPOConfig() if config is None else config
         self.config.validate()
         if not isinstance(frozen, bool):
-            raise ValueError(f"PPOPlanner: frozen must be True or False, got {frozen!r}")
+            raise ValueError(f"PPO: frozen must be True or False, got {frozen!r}")
         self.frozen = frozen
-        self._model_class = _FrozenPPO if frozen else PPO
+        self._model_class = _FrozenPPO if frozen else stable_baselines3.PPO
         self.model = None
         self.history: list[PPOIterationRecord] = []
         self.updates: list[PPOUpdateRecord] = []
@@ -346,7 +346,7 @@ class PPOPlanner:
         """
         expected = (OBSERVATIONS[self.config.observation],)
         if env.observation_space.shape != expected:
-            raise ValueError(f"PPOPlanner: the env's observations have shape "
+            raise ValueError(f"PPO: the env's observations have shape "
                              f"{env.observation_space.shape}, not {expected} "
                              f"(observation={self.config.observation!r})")
         with self._GlobalState():
@@ -358,7 +358,7 @@ class PPOPlanner:
     def learn(self, n_updates: int) -> list[PPOIterationRecord]:
         """Runs ``n_updates`` more updates (capped at config.n_updates); their episodes."""
         if self.model is None:
-            raise RuntimeError("PPOPlanner.learn: call setup first")
+            raise RuntimeError("PPO.learn: call setup first")
         start, per_update = self.iteration, self.config.episodes_per_update
         count = min(int(n_updates), self.config.n_updates - self.update)
         if count <= 0:
@@ -426,7 +426,7 @@ class PPOPlanner:
         start of an episode, so training can go on exactly as if this had not run.
         """
         if self.model is None:
-            raise RuntimeError("PPOPlanner.plan_on: call setup first")
+            raise RuntimeError("PPO.plan_on: call setup first")
         with self._GlobalState():
             out = rollout_policy(self.model, env)
             env.reset()
@@ -454,7 +454,7 @@ class PPOPlanner:
     def save_policy(self, path: str | os.PathLike) -> Path:
         """Writes the model (``model.save``: a zip, ``stable_baselines3.PPO.load`` reads it)."""
         if self.model is None:
-            raise RuntimeError("PPOPlanner.save_policy: call setup first")
+            raise RuntimeError("PPO.save_policy: call setup first")
         path = Path(path)
         self.model.save(path)
         return path
