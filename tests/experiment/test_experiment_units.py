@@ -1,7 +1,5 @@
 """Unit tests of the experiment package without Drake simulations (fast)."""
 
-import csv
-import json
 import math
 import re
 import sys
@@ -24,7 +22,7 @@ from cc_drake.experiment import (
 from cc_drake.experiment.files import read_json, write_json_atomic
 from cc_drake.experiment.paper import paper_values
 from cc_drake.experiment.results import render_table, summarize
-from cc_drake.planners import CEMPlanner, IterationRow, SearchProblem
+from cc_drake.planners import CEMPlanner
 from cc_drake.scene import SceneConfig
 from cc_drake.scoring import Scorer, ScorerConfig
 
@@ -178,15 +176,6 @@ def test_tables_carry_the_papers_values():
     assert "C2 G→L, cluster L" in rq5 and "(paper 0.626)" in rq5
 
 
-def test_iteration_row_round_trips_exactly():
-    row = IterationRow(iteration=3, best_reward=1.0 / 3.0, mean_reward=math.nan,
-                       elite_rewards=(0.1, 0.2), f1=1.0, silhouette=-1.0, best_so_far=2.0 / 3.0,
-                       n_failed=2, seconds=0.5)
-    again = IterationRow.from_dict(json.loads(json.dumps(row.to_dict())))
-    assert again.best_reward == row.best_reward and math.isnan(again.mean_reward)
-    assert again.elite_rewards == row.elite_rewards and again.n_failed == 2
-
-
 class FakeEngine:
     """A stand-in for RolloutEngine over N objects: straight cube paths along x, objects
     with i % 4 < 2 slow (10 mm), the others fast (100 mm), so groups 0, 0, 1, 1 of each
@@ -254,46 +243,6 @@ def test_objective_refuses_a_bad_number_of_score_workers():
     with pytest.raises(ValueError, match="score_workers must be an integer >= 1, got 0"):
         PlanObjective(engine=FakeEngine(8), scorer=Scorer(), fit_labels=labels,
                       eval_labels=labels, score_workers=0)
-
-
-def _cem_search(directory, *, stop_after=None, n_iterations=6):
-    config = resolve_config(rq="rq1", n_iterations=n_iterations, n_plans=4)
-    planner = make_planner(config)
-    store = CheckpointStore(directory, identity={"cell": "synthetic", "seed": 0})
-    target = np.linspace(-0.5, 0.5, 54).reshape(6, 9)
-
-    def objective(plans):
-        rewards = -((plans - target) ** 2).sum(axis=(1, 2))
-        return rewards, {"f1": rewards, "silhouette": 0 * rewards, "n_failed": 0 * rewards}
-
-    objective.last_sim_seconds = objective.last_score_seconds = 0.0
-    problem = SearchProblem(objective=objective, engine=None, scorer=None, fit=None, eval=None,
-                            seed=7, cell="synthetic")
-
-    def callback(row):
-        if stop_after is not None and row.iteration + 1 == stop_after:
-            raise KeyboardInterrupt
-
-    return planner.search(problem, checkpoint=store, callback=callback)
-
-
-def test_cem_planner_resumes_to_the_uninterrupted_result(tmp_path):
-    reference = _cem_search(tmp_path / "a")
-    with pytest.raises(KeyboardInterrupt):
-        _cem_search(tmp_path / "b", stop_after=2)
-    assert len(read_json(tmp_path / "b" / "checkpoint.json", what="x")["rows"]) == 2
-    resumed = _cem_search(tmp_path / "b")
-    assert np.array_equal(resumed.best_plan, reference.best_plan)
-    assert resumed.best_reward == reference.best_reward
-    assert [r.best_reward for r in resumed.rows] == [r.best_reward for r in reference.rows]
-    with open(tmp_path / "b" / "iterations.csv", newline="") as stream:
-        assert [int(r["iteration"]) for r in csv.DictReader(stream)] == list(range(6))
-
-
-def test_cem_planner_refuses_a_state_of_another_config(tmp_path):
-    _cem_search(tmp_path, n_iterations=2)
-    with pytest.raises(ValueError, match="checkpoint .*checkpoint.json is unusable"):
-        _cem_search(tmp_path, n_iterations=3)
 
 
 def test_checkpoint_store_names_a_corrupt_file(tmp_path):

@@ -1,4 +1,4 @@
-"""Tests of the CEM planner on synthetic objectives (no simulation)."""
+"""Tests of CEM (cc_drake.planners.cem.algorithm) on synthetic objectives (no simulation)."""
 
 import json
 import math
@@ -14,14 +14,6 @@ SAMPLERS = ["uniform", "gaussian"]
 def quadratic(target):
     """Objective -||plan - target||^2: plans (P, H, A) -> rewards (P,)."""
     return lambda plans: -((plans - target) ** 2).sum(axis=(1, 2))
-
-
-def test_defaults_are_the_paper_settings():
-    config = CEMConfig()
-    assert (config.n_plans, config.n_iterations, config.elite_fraction) == (5, 100, 0.4)
-    assert config.plan_shape == (6, 9)
-    assert config.n_elite == 2
-    assert config.sampler == "gaussian"
 
 
 # Settings where each sampler converges for every seed tried (50): the uniform bounds need
@@ -155,14 +147,6 @@ def test_never_fewer_than_two_elites(n_plans, sampler):
         else cem.distribution["std"]
     )
     assert np.all(spread > 0)
-
-
-@pytest.mark.parametrize(
-    ("n_plans", "fraction", "n_elite"),
-    [(2, 1.0, 2), (3, 1.0, 3), (5, 0.4, 2), (5, 0.5, 3), (10, 0.25, 3), (20, 0.1, 2)],
-)
-def test_elite_count_rounds_half_up_within_two_and_n_plans(n_plans, fraction, n_elite):
-    assert CEMConfig(n_plans=n_plans, elite_fraction=fraction).n_elite == n_elite
 
 
 def test_best_plan_is_the_best_ever_seen_not_the_last():
@@ -337,27 +321,3 @@ def test_tell_rejects_badly_shaped_input():
         cem.tell(plans, np.zeros(5), {"f1": np.zeros(3)})
 
 
-@pytest.mark.parametrize(
-    ("field", "value"),
-    [
-        ("n_plans", 1),
-        ("n_plans", 2.5),
-        ("n_iterations", 0),
-        ("elite_fraction", 0.0),
-        ("elite_fraction", 1.5),
-        ("elite_fraction", math.nan),
-        ("sampler", "normal"),
-        ("smoothing", 0.0),
-        ("smoothing", 1.1),
-        ("init_std", 0.0),
-        ("min_std", -0.1),
-        ("min_std", 0.9),
-        ("horizon", 0),
-        ("action_dim", 0),
-        ("seed", -1),
-        ("seed", True),
-    ],
-)
-def test_config_validation_names_the_field_and_value(field, value):
-    with pytest.raises(ValueError, match=rf"CEMConfig\.{field} .*got {value!r}"):
-        CEMConfig(**{field: value})
