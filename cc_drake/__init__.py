@@ -6,7 +6,8 @@ The public entry points:
 - :func:`cc_drake.simulate`: run one (6, 9) plan on many factor variations.
 - :mod:`cc_drake.scoring`: soft-DTW divergence, clustering and the reward.
 - :mod:`cc_drake.scenarios`: scenarios (YAML), sampling and causal DAGs.
-- :mod:`cc_drake.planners`: CEM and PPO.
+- :mod:`cc_drake.planners`: CEM, PPO and random search, each with its settings and its
+  adapter for the experiment runner.
 - :func:`cc_drake.scene.add_cube_scene`: the scene in one's own Drake diagram.
 - :mod:`cc_drake.rl`: the gymnasium environment, registered as
   ``cc_drake/CausalCuriosity-v0`` when imported.
