@@ -1,4 +1,4 @@
-"""PPO, the policy-gradient planner (docs/design.md#planners): a policy network proposes the action of each of the 6 knots.
+"""PPO (docs/design.md#planners): a policy network proposes the action of each of the 6 knots.
 
 stable-baselines3's PPO on a :class:`cc_drake.rl.CausalCuriosityEnv`: one iteration is
 one batch episode (6 knots, the same action for every object, the shared reward R at

@@ -52,7 +52,7 @@ class PPOConfig:
         episodes_per_update: batch episodes per PPO update (SB3's ``n_steps`` is 6 x
             this); n_iterations must be a multiple of it.
         n_epochs: passes over each update's episodes, one minibatch (all of them) each.
-        checkpoint_every: updates between checkpoints of :meth:`cc_drake.planners.ppo.algorithm.PPO.train`.
+        checkpoint_every: updates between checkpoints of :meth:`PPO.train`.
     PPO (as in SB3's ``PPO``): learning_rate, gamma, gae_lambda, clip_range, ent_coef,
         vf_coef, max_grad_norm, normalize_advantage (over the update's 6 x
         episodes_per_update advantages).
