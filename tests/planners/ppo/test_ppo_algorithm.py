@@ -1,19 +1,17 @@
-"""Tests of the PPO planner: settings, learning, determinism, resume.
+"""Tests of PPO (cc_drake.planners.ppo.algorithm): learning, determinism, resume.
 
 Most run on the Drake-free synthetic objective (:mod:`cc_drake.rl.synthetic`, best plan
 known, in seconds); one module fixture runs real simulations at a tiny budget.
 """
 
 import dataclasses
-import subprocess
-import sys
 
 import numpy as np
 import pytest
 import torch
 
-from cc_drake.planners import CEMConfig, PPOConfig, PPOPlanner
-from cc_drake.planners.ppo_config import PPO_PRESETS, ppo_preset
+from cc_drake.planners import PPO, PPOConfig
+from cc_drake.planners.ppo.config import ppo_preset
 from cc_drake.rl import CausalCuriosityEnv
 from cc_drake.rl.synthetic import QuadraticObjective, SyntheticEngine, known_best_plan
 
@@ -47,81 +45,10 @@ def assert_same_run(planner_a, result_a, planner_b, result_b):
     assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
 
 
-# --- settings -------------------------------------------------------------------------
-
-
-def test_importing_the_config_imports_neither_torch_nor_pydrake():
-    code = ("import sys; from cc_drake.planners import PPOConfig, PPO_PRESETS, ppo_preset; "
-            "PPOConfig(); print(sorted(m for m in ('torch', 'pydrake', 'stable_baselines3') "
-            "if m in sys.modules))")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert out.stdout.strip() == "[]"
-
-
-def test_paper_preset_is_the_paper_and_default_the_learning_configuration():
-    kwargs = PPO_PRESETS["paper"].sb3_kwargs()
-    assert PPO_PRESETS["paper"].n_iterations == 500 and PPO_PRESETS["paper"].n_updates == 500
-    assert (kwargs["gamma"], kwargs["ent_coef"], kwargs["learning_rate"]) == (0.9995, 0.0, 5e-5)
-    assert (kwargs["vf_coef"], kwargs["max_grad_norm"], kwargs["n_epochs"]) == (0.5, 10.0, 4)
-    assert kwargs["policy_kwargs"] == {"net_arch": {"pi": [256, 128], "vf": [256, 128]},
-                                       "log_std_init": 0.0}  # SB3's std 1
-    assert (kwargs["n_steps"], kwargs["batch_size"], kwargs["normalize_advantage"]) == (6, 6, False)
-    assert (PPO_PRESETS["paper"].observation, PPO_PRESETS["paper"].report) == ("batch", "policy")
-    default = PPO_PRESETS["default"]
-    assert default == PPOConfig()
-    assert (default.n_iterations, default.episodes_per_update, default.n_updates) == (50, 5, 10)
-    assert default.sb3_kwargs()["n_steps"] == 30 and default.sb3_kwargs()["normalize_advantage"]
-    assert (default.observation, default.report) == ("knot", "best")
-
-
-def test_presets_are_copied_and_matching_cem_sets_the_budget_and_seed():
-    copy = ppo_preset("default")
-    copy.net_arch.append(7)
-    assert PPO_PRESETS["default"].net_arch == [256, 128]
-    matched = PPOConfig.matching_cem(CEMConfig(n_plans=5, n_iterations=100, seed=3),
-                                     PPO_PRESETS["paper"])
-    assert (matched.n_iterations, matched.seed, matched.learning_rate) == (500, 3, 5e-5)
-
-
-@pytest.mark.parametrize("preset", ["paper", "default"])
-def test_round_trips_through_drakes_typed_yaml(preset):
-    from pydrake.common.yaml import yaml_dump_typed, yaml_load_typed
-
-    config = ppo_preset(preset, seed=17)
-    loaded = yaml_load_typed(schema=PPOConfig, data=yaml_dump_typed(config))
-    loaded.validate()
-    assert loaded == config and isinstance(loaded.net_arch, list)
-
-
-@pytest.mark.parametrize(("field", "value", "message"), [
-    ("learning_rate", -1, "PPOConfig.learning_rate must be > 0, got -1"),
-    ("learning_rate", 0.0, "PPOConfig.learning_rate must be > 0, got 0.0"),
-    ("learning_rate", float("nan"), "PPOConfig.learning_rate must be a finite number, got nan"),
-    ("learning_rate", "fast", "PPOConfig.learning_rate must be a finite number, got 'fast'"),
-    ("ent_coef", -0.1, "PPOConfig.ent_coef must be >= 0, got -0.1"),
-    ("n_iterations", 0, "PPOConfig.n_iterations must be an int >= 1, got 0"),
-    ("n_iterations", 7, "PPOConfig.n_iterations must be a multiple of episodes_per_update"),
-    ("gamma", 1.5, "PPOConfig.gamma must be in (0, 1]"),
-    ("net_arch", [], "PPOConfig.net_arch must be a non-empty list"),
-    ("net_arch", (64, 64), "PPOConfig.net_arch must be a non-empty list"),
-    ("observation", "pixels", "PPOConfig.observation must be one of batch, knot"),
-    ("report", "last", "PPOConfig.report must be one of policy, best"),
-    ("normalize_advantage", 1, "PPOConfig.normalize_advantage must be a bool"),
-    ("seed", -1, "PPOConfig.seed must be an int >= 0"),
-])
-def test_bad_values_are_refused_naming_the_field(field, value, message):
-    with pytest.raises(ValueError, match=f"^{message.replace('(', '.').replace(')', '.')}"):
-        PPOConfig(**{field: value})
-    config = PPOConfig()  # as yaml_load_typed does: fields set after construction
-    setattr(config, field, value)
-    with pytest.raises(ValueError, match=f"PPOConfig.{field} must be"):
-        config.validate()
-
-
 def test_an_env_with_another_observation_is_refused():
     env = synthetic_env(ppo_preset("paper"))  # "batch": 36 numbers
     with pytest.raises(ValueError, match=r"shape \(36,\), not \(7,\)"):
-        PPOPlanner(ppo_preset("default")).setup(env)
+        PPO(ppo_preset("default")).setup(env)
 
 
 # --- learning on the synthetic objective ----------------------------------------------
@@ -130,7 +57,7 @@ def test_an_env_with_another_observation_is_refused():
 def deterministic_rewards(config: PPOConfig, objective) -> list[float]:
     """The deterministic policy's reward before training and after each update."""
     env = synthetic_env(config, objective)
-    planner = PPOPlanner(config)
+    planner = PPO(config)
     planner.setup(env)
     rewards = [planner.plan_on(env)[1]]
     while planner.update < config.n_updates:
@@ -153,7 +80,7 @@ def test_the_default_configuration_improves_the_deterministic_policy():
 
 
 def test_update_records_show_where_the_policy_is():
-    planner = PPOPlanner(SMALL)
+    planner = PPO(SMALL)
     result = planner.train(synthetic_env(SMALL))
     assert [u.update for u in result.updates] == [0, 1, 2]
     assert [r.update for r in result.history] == [0, 0, 1, 1, 2, 2]
@@ -169,7 +96,7 @@ def test_the_reported_plan_is_the_best_of_the_policy_and_the_episodes():
     objective = QuadraticObjective(known_best_plan())
     for report in ("best", "policy"):
         config = dataclasses.replace(SMALL, report=report)
-        result = PPOPlanner(config).train(synthetic_env(config, objective))
+        result = PPO(config).train(synthetic_env(config, objective))
         candidates = [result.policy_reward, *(r.reward for r in result.history)]
         if report == "best":
             assert result.plan_reward == max(candidates)
@@ -186,7 +113,7 @@ def test_the_reported_plan_is_the_best_of_the_policy_and_the_episodes():
 
 @pytest.fixture(scope="module")
 def uninterrupted(tmp_path_factory):
-    planner, records = PPOPlanner(SMALL), []
+    planner, records = PPO(SMALL), []
     state_dir = tmp_path_factory.mktemp("uninterrupted")
     result = planner.train(synthetic_env(SMALL), state_dir=state_dir, callback=records.append)
     return planner, result, records, state_dir
@@ -210,7 +137,7 @@ def test_same_seed_gives_the_same_curve_and_plan_and_restores_global_state(unint
     before = np.random.get_state()[1].copy()  # noqa: NPY002
     threads = torch.get_num_threads()
     env = synthetic_env(SMALL)
-    again = PPOPlanner(SMALL)
+    again = PPO(SMALL)
     again.setup(env)
     again.learn(1)
     again.plan_on(env)  # a look at the policy mid-training changes nothing
@@ -222,7 +149,7 @@ def test_same_seed_gives_the_same_curve_and_plan_and_restores_global_state(unint
 
 def test_another_seed_gives_another_network_and_curve(uninterrupted):
     _, result, _, _ = uninterrupted
-    other = PPOPlanner(dataclasses.replace(SMALL, seed=1))
+    other = PPO(dataclasses.replace(SMALL, seed=1))
     assert curve(other.train(synthetic_env(SMALL))) != curve(result)
     weights = [parameters(p) for p in (uninterrupted[0], other)]
     assert not torch.equal(weights[0]["action_net.weight"], weights[1]["action_net.weight"])
@@ -243,17 +170,17 @@ def test_resume_equals_an_uninterrupted_run(uninterrupted, tmp_path):
         return objective(episode)
 
     with pytest.raises(Interrupt):
-        PPOPlanner(SMALL).train(synthetic_env(SMALL, interrupted), state_dir=tmp_path)
+        PPO(SMALL).train(synthetic_env(SMALL, interrupted), state_dir=tmp_path)
     with pytest.raises(ValueError, match="config"):
-        PPOPlanner(dataclasses.replace(SMALL, seed=5)).train(synthetic_env(SMALL),
+        PPO(dataclasses.replace(SMALL, seed=5)).train(synthetic_env(SMALL),
                                                             state_dir=tmp_path)
-    resumed, records = PPOPlanner(SMALL), []
+    resumed, records = PPO(SMALL), []
     resumed_result = resumed.train(synthetic_env(SMALL), state_dir=tmp_path,
                                    callback=records.append)
     assert [r.iteration for r in records] == [4, 5]
     assert_same_run(planner, result, resumed, resumed_result)
     # A finished run resumes to the same result without training again.
-    finished, records = PPOPlanner(SMALL), []
+    finished, records = PPO(SMALL), []
     assert_same_run(planner, result, finished, finished.train(
         synthetic_env(SMALL), state_dir=finished_dir, callback=records.append))
     assert records == []
@@ -272,7 +199,7 @@ def test_trains_on_real_simulations_reproducibly(preset):
     for _ in range(2):
         with CausalCuriosityEnv.from_objects(sets.fit, sets.eval, backend="serial",
                                              observation=config.observation) as env:
-            planner = PPOPlanner(config)
+            planner = PPO(config)
             result = planner.train(env)
             # The reported plan, replayed open loop on the batch, gives its reward.
             assert env.reward_fn(env.engine.run(result.plan)[0])[0] == result.plan_reward

@@ -1,23 +1,24 @@
 """The planner of an experiment config, behind the runner's
-:class:`~cc_drake.experiment.protocol.Planner` interface: CEM, PPO, and their controls,
+:class:`~cc_drake.planners.protocol.Planner` interface: CEM, PPO, and their controls,
 random search and PPO without updates."""
 
 from __future__ import annotations
 
-from cc_drake.experiment.cem_planner import CEMPlanner
-from cc_drake.experiment.protocol import Planner
-from cc_drake.experiment.random_planner import RandomPlanner
+from cc_drake.planners.cem.adapter import CEMPlanner
+from cc_drake.planners.protocol import Planner
+from cc_drake.planners.random.adapter import RandomPlanner
 
 __all__ = ["make_planner"]
 
 
 def make_planner(config) -> Planner:
     """The planner of an :class:`~cc_drake.experiment.config.ExperimentConfig`:
-    :class:`~cc_drake.experiment.cem_planner.CEMPlanner` ("cem") or
-    :class:`~cc_drake.experiment.random_planner.RandomPlanner` ("random") on
+    :class:`~cc_drake.planners.cem.adapter.CEMPlanner` ("cem") or
+    :class:`~cc_drake.planners.random.adapter.RandomPlanner` ("random") on
     ``config.cem``;
-    :class:`~cc_drake.experiment.ppo_planner.PPOExperimentPlanner` ("ppo") or
-    ``FrozenPPOExperimentPlanner`` ("ppo-frozen") on ``config.ppo``.
+    :class:`~cc_drake.planners.ppo.adapter.PPOPlanner` ("ppo") or
+    :class:`~cc_drake.planners.ppo.adapter.FrozenPPOPlanner` ("ppo-frozen") on
+    ``config.ppo``.
 
     Raises ValueError for an unknown planner, or for a PPO planner while its dependencies
     (torch, stable-baselines3: the ``rl`` extra) are missing.
@@ -30,15 +31,12 @@ def make_planner(config) -> Planner:
         raise ValueError(f"planner {config.planner!r} is unknown; choose one of cem, ppo, "
                          "random, ppo-frozen")
     try:
-        from cc_drake.experiment.ppo_planner import (
-            FrozenPPOExperimentPlanner,
-            PPOExperimentPlanner,
-        )
+        from cc_drake.planners.ppo.adapter import FrozenPPOPlanner, PPOPlanner
     except ModuleNotFoundError as error:
         raise ValueError(
             f"planner {config.planner!r} needs the module {error.name!r}: install the RL "
             "extras (pip install 'cc-drake[rl]', torch CPU build first)"
         ) from None
     if config.planner == "ppo-frozen":
-        return FrozenPPOExperimentPlanner(config.ppo)
-    return PPOExperimentPlanner(config.ppo)
+        return FrozenPPOPlanner(config.ppo)
+    return PPOPlanner(config.ppo)
