@@ -308,14 +308,9 @@ def _write_build_summary(out: Path, tree: PlanTree) -> None:
         "episodes": int(sum(info["episodes"] for info in nodes)),
         "episodes_per_node": nodes[0]["episodes"],
         "search_seconds": float(sum(info["search_seconds"] for info in nodes)),
-        "node_scores": {info["node"]: {"f1": _Legacy(info, "best_f1", "best_c"),
-                                       "silhouette": _Legacy(info, "best_silhouette", "best_s"),
+        "node_scores": {info["node"]: {"f1": info["best_f1"],
+                                       "silhouette": info["best_silhouette"],
                                        "reference_accuracy": info["reference_accuracy"],
                                        "degenerate": info["degenerate"]} for info in nodes},
     })
 
-
-def _Legacy(info: dict, key: str, old_key: str):
-    """``info[key]``, or ``info[old_key]`` in a node.json written before the rename (the
-    trees committed under docs/results/ hold ``best_c`` and ``best_s``)."""
-    return info[key] if key in info else info[old_key]

@@ -328,7 +328,7 @@ def conclusions(folders: Sequence[Any]) -> list[Conclusion]:
         runs, "rq2_f1", "F1 stays 1.00 at the finest granularity (level 6, both chains)",
         [("rq2", p, f"rq2/{f}/{c}/6") for p in planners for f in FACTORS for c in "LR"],
         True, [("rq2", p) for p in planners]))
-    paper2 = PAPER_TEXT_SUMMARIES["rq2_clust_change_percent"]
+    paper2 = PAPER_TEXT_SUMMARIES["rq2_silhouette_change_percent"]
     for planner in planners:
         for chain in "LR":
             rows.append(_change(
@@ -336,7 +336,7 @@ def conclusions(folders: Sequence[Any]) -> list[Conclusion]:
                 paper2[planner][chain], True, f"rq2_s_rises_{planner}_{chain}",
                 f"S rises from F to level 6, {planner.upper()} chain {chain} "
                 f"(paper {paper2[planner][chain]:+.1f} %)"))
-    paper3 = PAPER_TEXT_SUMMARIES["rq3_clust_change_percent"]
+    paper3 = PAPER_TEXT_SUMMARIES["rq3_silhouette_change_percent"]
     for planner in planners:
         rows.append(_change(
             runs, "rq3", planner, lambda f: f"rq3/{f}/4", paper3[planner], False,

@@ -255,8 +255,8 @@ class _RayRun:
                 apply_changes(self.items[index].directory, changes)
                 item = self.items[index]
                 if not self.bar.disable:
-                    self.bar.write(f"{item.cell} seed {item.seed}: done (F1 {row['f1']:.2f}, "
-                                   f"S {row['silhouette']:.3f})")
+                    self.bar.write(f"{item.cell} seed {item.seed}: done (f1 {row['f1']:.2f}, "
+                                   f"silhouette {row['silhouette']:.3f})")
                 yield index, row
 
     def _Died(self, index: int, error) -> None:

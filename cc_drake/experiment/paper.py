@@ -54,9 +54,9 @@ _RANGE_PREFIXES = {"gravity": "G", "lateral_friction": "L", "spinning_friction":
 """The paper's one-letter names in RQ5's Range column."""
 
 PAPER_TEXT_SUMMARIES: dict[str, dict[str, Any]] = {
-    "rq1_clust_mean_std": {"cem": (0.896, 0.038), "ppo": (0.873, 0.045)},
-    "rq2_clust_change_percent": {"cem": {"L": 5.6, "R": 6.7}, "ppo": {"L": 12.0, "R": 14.4}},
-    "rq3_clust_change_percent": {"cem": -24.4, "ppo": -25.3},
+    "rq1_silhouette_mean_std": {"cem": (0.896, 0.038), "ppo": (0.873, 0.045)},
+    "rq2_silhouette_change_percent": {"cem": {"L": 5.6, "R": 6.7}, "ppo": {"L": 12.0, "R": 14.4}},
+    "rq3_silhouette_change_percent": {"cem": -24.4, "ppo": -25.3},
 }
 """Numbers of the paper's text, not of its tables. rq1: mean ± std over the five factors
 of the clustering score (section "Comparison of different causal factors"); rq2: the mean
@@ -131,9 +131,10 @@ def _paper_entry(cell: str) -> dict[str, Any] | None:
 
 
 def paper_values(cell: str, planner: str) -> tuple[float | None, float | None]:
-    """The paper's (F1, clustering score) for a cell and planner, or (None, None) when
-    the paper has no such entry (e.g. an RQ2 level other than 0 and 6). Level 0 of RQ2
-    and RQ3 is the paper's F row, RQ1's value.
+    """The paper's (F1, silhouette-based clustering score) for a cell and planner, or
+    (None, None) when the paper has no such entry (e.g. an RQ2 level other than 0 and 6).
+    Level 0 of RQ2 and RQ3 is the paper's F row, RQ1's value. (The transcription keys
+    the second ``clust``, as the paper's tables do.)
 
     >>> paper_values("rq1/mass", "cem")
     (1.0, 0.909)
@@ -148,8 +149,9 @@ def paper_values(cell: str, planner: str) -> tuple[float | None, float | None]:
     if meta["rq"] == "rq4":
         table = paper_results()["rq4_multiple_factors"]
         f1 = table.get(f"{planner}_f1", {}).get(meta["factor"], {}).get(meta["secondary"])
-        clust = table.get(f"{planner}_clust", {}).get(meta["factor"], {}).get(meta["secondary"])
-        return f1, clust
+        silhouette = table.get(f"{planner}_clust", {}).get(meta["factor"], {}).get(
+            meta["secondary"])
+        return f1, silhouette
     entry = _paper_entry(cell)
     if entry is None or planner not in entry:
         return None, None

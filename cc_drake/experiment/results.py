@@ -12,9 +12,9 @@
                                     seed counts, ranges (SUMMARY_COLUMNS)
     DIR/table.md                    the paper's table layout, the paper's value beside ours
 
-Standard deviations are over seeds with ddof = 0 (0 for a single seed). Folders written
-before the rename of ``c, s, r`` to ``f1, silhouette, reward`` are read as well
-(:func:`normalise_row`). The tables themselves are :mod:`cc_drake.experiment.tables`.
+Standard deviations are over seeds with ddof = 0 (0 for a single seed). The scores are
+``f1``, ``silhouette`` and ``reward`` everywhere (rows, test_scores.json, the summary's
+``<score>_mean``/``<score>_std``). The tables themselves are :mod:`cc_drake.experiment.tables`.
 
 summary.csv's columns beyond the means: ``n_degenerate`` (seeds whose test clustering
 was degenerate, ``degenerate`` not null in test_scores.json) and ``n_failed_seeds``
@@ -51,13 +51,12 @@ from cc_drake.experiment.paper import (
 )
 
 __all__ = [
-    "LEGACY_KEYS",
     "RESULT_COLUMNS",
+    "SCORES",
     "SUMMARY_COLUMNS",
     "attach_seed_details",
     "cell_folder_name",
     "cell_scenarios",
-    "normalise_row",
     "render_table",
     "software_versions",
     "summarize",
@@ -69,13 +68,13 @@ RESULT_COLUMNS: tuple[str, ...] = (
     "seconds", "degenerate", "n_failed",
 )
 SUMMARY_COLUMNS: tuple[str, ...] = (
-    "rq", "cell", "factor", "planner", "n_seeds", "f1_mean", "f1_std", "clust_mean",
-    "clust_std", "r_mean", "r_std", "paper_f1", "paper_clust", "n_degenerate",
-    "n_failed_seeds", "range", "paper_range", "range_matches_paper",
+    "rq", "cell", "factor", "planner", "n_seeds", "f1_mean", "f1_std", "silhouette_mean",
+    "silhouette_std", "reward_mean", "reward_std", "paper_f1", "paper_silhouette",
+    "n_degenerate", "n_failed_seeds", "range", "paper_range", "range_matches_paper",
 )
-LEGACY_KEYS: dict[str, str] = {"c": "f1", "s": "silhouette", "r": "reward"}
-"""Keys of folders written before the rename, and what they are now."""
-REQUIRED_KEYS: tuple[str, ...] = ("rq", "cell", "planner", "seed", "f1", "silhouette", "reward")
+SCORES: tuple[str, ...] = ("f1", "silhouette", "reward")
+"""The test scores of a seed, by the names every file and message of a results folder uses."""
+REQUIRED_KEYS: tuple[str, ...] = ("rq", "cell", "planner", "seed", *SCORES)
 
 
 def cell_folder_name(cell: str) -> str:
@@ -112,22 +111,6 @@ def software_versions() -> dict[str, Any]:
         versions["git_sha"] = sha.stdout.strip()
         versions["git_dirty"] = bool(dirty.stdout.strip())
     return versions
-
-
-def normalise_row(row: Mapping[str, Any], *, source: str = "a results row") -> dict[str, Any]:
-    """A copy of a results row (or test_scores.json) with the legacy keys ``c, s, r``
-    renamed to ``f1, silhouette, reward`` (a new key present as well wins).
-
-    >>> normalise_row({"cell": "rq1/mass", "c": 1.0, "s": 0.9, "r": 1.09})
-    {'cell': 'rq1/mass', 'f1': 1.0, 'silhouette': 0.9, 'reward': 1.09}
-
-    Raises:
-        ValueError: not a mapping (the message names ``source``).
-    """
-    if not isinstance(row, Mapping):
-        raise ValueError(f"{source} is not a mapping: {row!r}")
-    return {LEGACY_KEYS.get(key, key): value for key, value in row.items()
-            if not (key in LEGACY_KEYS and LEGACY_KEYS[key] in row)}
 
 
 def _seed_folder(out: Path, cell: str, seed: int) -> Path:
@@ -236,36 +219,34 @@ def _ranges(cell: str, scenario) -> dict[str, Any]:
 
 def _seed_values(group: Sequence[Mapping[str, Any]], scenario) -> dict[str, Any]:
     """The per-seed values behind a summary row, for the intervals of
-    :mod:`cc_drake.experiment.intervals` (not written to summary.csv): F1 and clustering
-    score per seed, and the test set's group sizes (None without the scenario)."""
+    :mod:`cc_drake.experiment.intervals` (not written to summary.csv): F1 and silhouette
+    per seed, and the test set's group sizes (None without the scenario)."""
     return {"f1_values": [row["f1"] for row in group],
-            "clust_values": [row["silhouette"] for row in group],
+            "silhouette_values": [row["silhouette"] for row in group],
             "test_counts": None if scenario is None else list(scenario.objects.test)}
 
 
 def summarize(rows: Sequence[Mapping[str, Any]], *,
               scenarios: Mapping[str, Any] | None = None) -> list[dict[str, Any]]:
-    """Per cell and planner (first-seen order): mean ± std of F1, clustering score and
-    reward over its seeds, the paper's F1 and clustering score for the row's planner
-    (None when the paper has none), the seed counts and the ranges (SUMMARY_COLUMNS);
-    besides, the per-seed values ``f1_values``, ``clust_values`` and the test set's
-    ``test_counts`` (for intervals; not in summary.csv).
+    """Per cell and planner (first-seen order): mean ± std of F1, silhouette and reward
+    over its seeds, the paper's F1 and silhouette-based clustering score for the row's
+    planner (None when the paper has none), the seed counts and the ranges
+    (SUMMARY_COLUMNS); besides, the per-seed values ``f1_values``, ``silhouette_values``
+    and the test set's ``test_counts`` (for intervals; not in summary.csv).
     ``scenarios``: cell -> scenario (:func:`cell_scenarios`) for the ranges."""
     cells: dict[tuple[str, str], list[dict[str, Any]]] = {}
     for row in rows:
-        row = normalise_row(row)
         cells.setdefault((row["cell"], row["planner"]), []).append(row)
     summary = []
     for (cell, planner), group in cells.items():
-        (f1_mean, f1_std), (cl_mean, cl_std), (r_mean, r_std) = (
-            _stats([row[key] for row in group]) for key in ("f1", "silhouette", "reward")
-        )
-        paper_f1, paper_clust = paper_values(cell, planner)
+        stats = {}
+        for score in SCORES:
+            stats[f"{score}_mean"], stats[f"{score}_std"] = _stats([row[score] for row in group])
+        paper_f1, paper_silhouette = paper_values(cell, planner)
         summary.append({
             "rq": group[0]["rq"], "cell": cell, "factor": group[0].get("factor", ""),
-            "planner": planner, "n_seeds": len(group), "f1_mean": f1_mean, "f1_std": f1_std,
-            "clust_mean": cl_mean, "clust_std": cl_std, "r_mean": r_mean, "r_std": r_std,
-            "paper_f1": paper_f1, "paper_clust": paper_clust,
+            "planner": planner, "n_seeds": len(group), **stats,
+            "paper_f1": paper_f1, "paper_silhouette": paper_silhouette,
             "n_degenerate": _count(group, "degenerate", lambda value: value is not None),
             "n_failed_seeds": _count(group, "n_failed", lambda value: bool(value)),
             **_ranges(cell, (scenarios or {}).get(cell)),
@@ -285,13 +266,13 @@ def _csv_value(value: Any) -> str:
 def write_results(out: Path, rows: Sequence[Mapping[str, Any]], *, rq: str) -> str:
     """Write results.json/.csv, summary.csv and table.md; returns the table text.
 
-    Rows may use the legacy keys; ``degenerate`` and ``n_failed`` are filled in from
-    the seeds' test_scores.json when a row lacks them. Raises ValueError for no rows.
+    ``degenerate`` and ``n_failed`` are filled in from the seeds' test_scores.json when a
+    row lacks them. Raises ValueError for no rows.
     """
     out = Path(out)
     if not rows:
         raise ValueError(f"{out}: no finished cell x seed to write results for")
-    rows = attach_seed_details(out, [normalise_row(row) for row in rows])
+    rows = attach_seed_details(out, rows)
     write_json_atomic(out / "results.json", rows)
     write_csv_atomic(out / "results.csv", RESULT_COLUMNS,
                      [[_csv_value(row.get(k)) for k in RESULT_COLUMNS] for row in rows])

@@ -202,8 +202,8 @@ def _settle(items: list[WorkItem], audits: list[SeedAudit], copies, *, quiet: bo
             rows[index] = finished_row(item)
         elif rows[index] is not None:
             row = rows[index]
-            say(f"{item.cell} seed {item.seed}: already done (F1 {row['f1']:.2f}, "
-                f"S {row['silhouette']:.3f})")
+            say(f"{item.cell} seed {item.seed}: already done (f1 {row['f1']:.2f}, "
+                f"silhouette {row['silhouette']:.3f})")
     return rows
 
 
@@ -370,8 +370,8 @@ def _progress(item: WorkItem, planner: Planner, store: CheckpointStore, quiet: b
 
     def callback(row: IterationRow) -> None:
         bar.update(1)
-        bar.set_postfix(best=f"{row.best_so_far:.3f}", this=f"{row.best_reward:.3f}",
-                        c=f"{row.f1:.2f}", s=f"{row.silhouette:.3f}")
+        bar.set_postfix(best=f"{row.best_so_far:.3f}", reward=f"{row.best_reward:.3f}",
+                        f1=f"{row.f1:.2f}", silhouette=f"{row.silhouette:.3f}")
 
     if store.rows:
         bar.set_postfix(best=f"{store.rows[-1].best_so_far:.3f}")

@@ -22,7 +22,6 @@ from cc_drake.experiment.config import ExperimentConfig
 from cc_drake.experiment.files import read_json
 from cc_drake.experiment.manifest import MANIFEST_NAME, Damage, check_manifest, remove_manifest
 from cc_drake.experiment.protocol import Planner
-from cc_drake.experiment.results import normalise_row
 
 __all__ = ["RECOMPUTABLE", "TEST_SCORE_KEYS", "SeedAudit", "audit_seed", "check_unfinished",
            "clear_damaged", "finished_row", "legacy_problems", "results_row"]
@@ -155,8 +154,6 @@ def finished_row(item) -> dict[str, Any] | None:
     if not path.exists():
         return None
     scores = read_json(path, what="test scores")
-    if isinstance(scores, dict):
-        scores = normalise_row(scores)  # folders written before c, s, r were renamed
     missing = [key for key in TEST_SCORE_KEYS if not isinstance(scores, dict) or key not in scores]
     if missing or scores["cell"] != item.cell or scores["seed"] != item.seed:
         raise ValueError(f"test scores {path} are corrupt (missing {missing} or another "

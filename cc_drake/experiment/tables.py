@@ -100,10 +100,10 @@ def columns_by_planner(summary: Sequence[Row], *, suffix: str = "",
 
 def entry_interval(row: Row, which: str) -> Interval | None:
     """The 95 % interval of a summary row's F1 (``which="f1"``) or clustering score
-    (``"clust"``), or None when the row has no per-seed values (e.g. a hand-made row).
+    (``"silhouette"``), or None when the row has no per-seed values (e.g. a hand-made row).
     F1: Clopper-Pearson on the test cubes assigned right when the row knows the test
     set's group sizes, else Student-t over seeds; clustering score: Student-t."""
-    values = row.get("f1_values" if which == "f1" else "clust_values")
+    values = row.get("f1_values" if which == "f1" else "silhouette_values")
     if not values:
         return None
     values = [math.nan if v is None else float(v) for v in values]
@@ -175,7 +175,7 @@ def _entry(row: Row | None, which: str, planner: str, cell: str,
     """"0.98 ± 0.03 (paper 1.00)": F1 with 2 decimals, the clustering score with 3;
     "— (paper 1.00)" for a cell not run; with ``intervals`` the 95 % interval after the
     std (``[—]`` for one seed of a clustering score)."""
-    index, key, digits = (0, "f1", 2) if which == "f1" else (1, "clust", 3)
+    index, key, digits = (0, "f1", 2) if which == "f1" else (1, "silhouette", 3)
     if row is None:
         paper = paper_values(cell, planner)[index]
         return "—" if paper is None else f"— {_paper_text(paper, digits)}"
@@ -233,7 +233,7 @@ def _score_table(labels: Sequence[str], lines: Sequence[_Line], columns: Sequenc
         cells = [*line.labels, _range(line.reference, line.picks)]
         for column, pick in zip(columns, line.picks, strict=True):
             cells += [_entry(pick, "f1", column.planner, line.reference, column.intervals),
-                      _entry(pick, "clust", column.planner, line.reference, column.intervals),
+                      _entry(pick, "silhouette", column.planner, line.reference, column.intervals),
                       _seeds(pick)]
         body.append(cells)
     return _markdown(header, [*body, *extra])
@@ -294,8 +294,8 @@ def _rq1(columns: Sequence[Column]) -> tuple[str, set[str]]:
 
 
 def _factor_mean_text(column: Column) -> str:
-    values = [column.rows[f"rq1/{f}"]["clust_mean"] for f in FACTORS if f"rq1/{f}" in column.rows]
-    paper = PAPER_TEXT_SUMMARIES["rq1_clust_mean_std"].get(column.planner)
+    values = [column.rows[f"rq1/{f}"]["silhouette_mean"] for f in FACTORS if f"rq1/{f}" in column.rows]
+    paper = PAPER_TEXT_SUMMARIES["rq1_silhouette_mean_std"].get(column.planner)
     paper_text = "(paper —)" if paper is None else f"(paper {paper[0]:.3f} ± {paper[1]:.3f})"
     if not values:
         return f"— {paper_text}"
@@ -309,7 +309,7 @@ def _factor_mean_text(column: Column) -> str:
 
 
 def _seed_values(row: Row) -> list[float] | None:
-    values = row.get("clust_values")
+    values = row.get("silhouette_values")
     if not values or any(v is None or not math.isfinite(float(v)) for v in values):
         return None
     return [float(v) for v in values]
@@ -365,8 +365,8 @@ def _change_text(column: Column, rq: str, cell_of: Callable[[str], str],
     for factor in FACTORS:
         f_cell = _f_cell(column, rq, factor)
         if f_cell is not None and cell_of(factor) in column.rows:
-            base[factor] = column.rows[f_cell]["clust_mean"]
-            changed[factor] = column.rows[cell_of(factor)]["clust_mean"]
+            base[factor] = column.rows[f_cell]["silhouette_mean"]
+            changed[factor] = column.rows[cell_of(factor)]["silhouette_mean"]
     percent, used, left_out = mean_relative_change(base, changed)
     paper_text = "" if paper is None else f" (paper {paper:+.1f} %)"
     interval = change_interval(column, rq, cell_of) if column.intervals else None
@@ -405,7 +405,7 @@ def _rq2(columns: Sequence[Column]) -> tuple[str, set[str]]:
                          f"rq2/{factor}/{chain}/{level}", columns)
                    for chain in ("L", "R") for level in range(RQ2_TABLE_LEVEL + 1)
                    if _any(columns, f"rq2/{factor}/{chain}/{level}")]
-    paper = PAPER_TEXT_SUMMARIES["rq2_clust_change_percent"]
+    paper = PAPER_TEXT_SUMMARIES["rq2_silhouette_change_percent"]
     changes = []
     for chain in ("L", "R"):
         for level in range(1, RQ2_TABLE_LEVEL + 1):
@@ -447,7 +447,7 @@ def _rq3(columns: Sequence[Column]) -> tuple[str, set[str]]:
         levels += [_line([FACTOR_LABELS[factor], str(level)], f"rq3/{factor}/{level}", columns)
                    for level in range(RQ3_TABLE_LEVEL + 1)
                    if _any(columns, f"rq3/{factor}/{level}")]
-    paper = PAPER_TEXT_SUMMARIES["rq3_clust_change_percent"]
+    paper = PAPER_TEXT_SUMMARIES["rq3_silhouette_change_percent"]
     changes = [[str(level)] + [_change_text(
         column, "rq3", lambda f, k=level: f"rq3/{f}/{k}",
         paper.get(column.planner) if level == RQ3_TABLE_LEVEL else None) for column in columns]
@@ -482,7 +482,7 @@ def _rq4(columns: Sequence[Column]) -> tuple[str, set[str]]:
 
         tables = numbers.get(column.planner)
         for which, name, number in (("f1", "F1", tables and tables[0]),
-                                    ("clust", "clustering score", tables and tables[1]),
+                                    ("silhouette", "clustering score", tables and tables[1]),
                                     ("seeds", SEEDS_HEADER, None)):
             where = f" (the paper's Table {number})" if number else ""
             body = [[FACTOR_SHORT_LABELS[main]] + [entry(main, s, which) for s in FACTORS]

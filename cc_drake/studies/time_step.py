@@ -177,7 +177,7 @@ def run_transfer_check(result_dir, *, steps=(0.001, 0.0005), seeds=None,
         seeds: experiment seeds to check (e.g. ``(0,)``); ``None`` for all.
     Returns:
         One row per cell, seed and step: ``cell, seed, step_ms, f1, silhouette`` and the
-        result at the default step from ``test_scores.json`` (``c_default, s_default``).
+        result at the default step from ``test_scores.json`` (``f1_default, silhouette_default``).
     Raises:
         ValueError: not a results folder, or no finished cell for those seeds (before
             anything is simulated).
@@ -210,7 +210,8 @@ def run_transfer_check(result_dir, *, steps=(0.001, 0.0005), seeds=None,
                                    result.trajectories[n_fit:], sets.test.labels)
             rows.append({"cell": seed_dir.parent.name, "seed": seed_dir.name,
                          "step_ms": step * 1e3, "f1": score.f1, "silhouette": score.silhouette,
-                         "c_default": default["f1"], "s_default": default["silhouette"]})
+                         "f1_default": default["f1"],
+                         "silhouette_default": default["silhouette"]})
     return rows
 
 
@@ -219,6 +220,6 @@ def format_transfer_rows(rows) -> str:
     lines = ["| cell | seed | step | test F1 | test S | at the default step: F1 | S |",
              "|---|---|---|---|---|---|---|"]
     lines += [f"| {row['cell']} | {row['seed']} | {row['step_ms']:g} ms | {row['f1']:.2f} | "
-              f"{row['silhouette']:.3f} | {row['c_default']:.2f} | {row['s_default']:.3f} |"
+              f"{row['silhouette']:.3f} | {row['f1_default']:.2f} | {row['silhouette_default']:.3f} |"
               for row in rows]
     return "\n".join(lines) + "\n"

@@ -16,8 +16,7 @@ optional files make the plots that need them skip that seed)::
 
 :func:`read_results_folder` reads a whole folder for ``cc-drake report``: its
 ``config.yaml``, its rows (``results.json``, or every ``test_scores.json`` when
-there is none; the legacy keys ``c, s, r`` read as ``f1, silhouette, reward``),
-the cells' scenarios and the ``plots/**/*.png`` files.
+there is none), the cells' scenarios and the ``plots/**/*.png`` files.
 """
 
 from __future__ import annotations
@@ -164,25 +163,17 @@ def select_run(
 
 
 def score_summary(scores: dict) -> str:
-    """A short text of the headline test scores found in ``test_scores.json``.
-
-    Looks for top-level numbers under common names (reward/R, C/f1, S/silhouette);
-    a mean over objects or seeds is shown as is.
+    """A short text of the test scores of ``test_scores.json`` (reward, f1, silhouette;
+    those it lacks are left out).
 
     >>> score_summary({"f1": 1.0, "silhouette": 0.52, "other": "x"})
-    'C = 1, S = 0.52'
+    'f1 = 1, silhouette = 0.52'
     """
     found = []
-    for label, keys in (
-        ("R", ("R", "r", "reward")),
-        ("C", ("C", "c", "f1", "F1")),
-        ("S", ("S", "s", "silhouette")),
-    ):
-        for key in keys:
-            value = scores.get(key) if isinstance(scores, dict) else None
-            if isinstance(value, (int, float)) and not isinstance(value, bool):
-                found.append(f"{label} = {value:.3g}")
-                break
+    for key in ("reward", "f1", "silhouette"):
+        value = scores.get(key) if isinstance(scores, dict) else None
+        if isinstance(value, (int, float)) and not isinstance(value, bool):
+            found.append(f"{key} = {value:.3g}")
     return ", ".join(found)
 
 
@@ -294,7 +285,6 @@ def read_results_folder(path: str | os.PathLike) -> ResultsFolder:
         RESULT_COLUMNS,
         attach_seed_details,
         cell_scenarios,
-        normalise_row,
     )
 
     path = Path(path)
@@ -306,7 +296,8 @@ def read_results_folder(path: str | os.PathLike) -> ResultsFolder:
         raise ValueError(f"{path}: no finished cell x seed yet ({source} holds no rows)")
     rows = []
     for index, row in enumerate(raw):
-        row = normalise_row(row, source=f"row {index} of {source}")
+        if not isinstance(row, dict):
+            raise ValueError(f"row {index} of {source} is not a mapping: {row!r}")
         missing = [key for key in REQUIRED_KEYS if key not in row]
         if missing:
             raise ValueError(f"row {index} of {source} lacks {', '.join(missing)}")

@@ -88,7 +88,7 @@ def test_tiny_rq1_run_writes_every_file(tiny_run):
     assert list(csv_row) == list(RESULT_COLUMNS) and float(csv_row["silhouette"]) == scores["silhouette"]
     (summary,) = read_csv(tiny_run / "summary.csv")
     assert list(summary) == list(SUMMARY_COLUMNS)
-    assert (summary["paper_f1"], summary["paper_clust"]) == ("1.0", "0.909")
+    assert (summary["paper_f1"], summary["paper_silhouette"]) == ("1.0", "0.909")
     table = (tiny_run / "table.md").read_text()
     assert "Table 2" in table and "| Mass | F |" in table
     assert "(paper 1.00)" in table and "(paper 0.909)" in table

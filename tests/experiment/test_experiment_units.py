@@ -162,7 +162,7 @@ def test_summary_is_mean_and_std_over_seeds():
     (row,) = summarize(_rows(["rq1/mass"]))
     assert row["n_seeds"] == 2 and row["f1_mean"] == pytest.approx(0.95)
     assert row["f1_std"] == pytest.approx(0.05)  # ddof 0
-    assert (row["paper_f1"], row["paper_clust"]) == (1.0, 0.909)
+    assert (row["paper_f1"], row["paper_silhouette"]) == (1.0, 0.909)
 
 
 def test_tables_carry_the_papers_values():

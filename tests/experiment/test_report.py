@@ -19,10 +19,10 @@ RQ1_CELLS = {f"rq1/{f}": s for f, s in zip(FACTORS, (0.95, 0.85, 0.75, 0.65, 0.5
 
 @pytest.fixture
 def rq1_folders(tmp_path):
-    """CEM (new keys) and PPO (legacy keys c, s, r) folders of RQ1, no table.md."""
+    """CEM and PPO folders of RQ1, no table.md."""
     cem, ppo = tmp_path / "runs" / "rq1_cem", tmp_path / "runs" / "rq1_ppo"
     write_results_folder(cem, rq="rq1", planner="cem", cells=RQ1_CELLS)
-    write_results_folder(ppo, rq="rq1", planner="ppo", legacy=True,
+    write_results_folder(ppo, rq="rq1", planner="ppo",
                          cells={cell: s - 0.05 for cell, s in RQ1_CELLS.items()})
     return cem, ppo
 

@@ -22,6 +22,7 @@ from cc_drake.experiment.paper import (
 )
 from cc_drake.experiment.results import (
     RESULT_COLUMNS,
+    SCORES,
     SUMMARY_COLUMNS,
     cell_folder_name,
     render_table,
@@ -36,12 +37,13 @@ FACTORS = ("mass", "size", "lateral_friction", "spinning_friction", "gravity")
 LABELS = ("Mass", "Size", "Lateral Friction", "Spinning Friction", "Gravity")
 
 
-def write_results_folder(out, *, rq, planner, cells, legacy=False, results_json=True):
+def write_results_folder(out, *, rq, planner, cells, keys=SCORES, results_json=True):
     """A results folder as the runner leaves it, without table.md or summary.csv.
 
     cells: {cell: clustering score of seed 0}; seed 1 scores 0.1 less, F1 is 1.0 and
     0.9. Seed 1 of the first cell is degenerate, seed 1 of the second had 3 failed
-    episodes. legacy: results.json and test_scores.json with the keys c, s, r.
+    episodes. keys: the names of F1, silhouette and reward in results.json and
+    test_scores.json.
     """
     config = {"rq": rq, "planner": planner, "profile": "quick", "factor": None, "seed": 0,
               "seeds": 2, "cem": {"n_plans": 2, "n_iterations": 3},
@@ -49,7 +51,6 @@ def write_results_folder(out, *, rq, planner, cells, legacy=False, results_json=
                                                       "test": [2, 2]}}
     out.mkdir(parents=True)
     (out / "config.yaml").write_text(yaml.safe_dump(config))
-    keys = ("c", "s", "r") if legacy else ("f1", "silhouette", "reward")
     rows = []
     for position, (cell, silhouette) in enumerate(cells.items()):
         for seed in (0, 1):
@@ -247,16 +248,16 @@ def test_the_papers_text_numbers_are_our_statistics_of_its_tables():
     for planner in ("cem", "ppo"):
         values = [paper_values(f"rq1/{f}", planner)[1] for f in FACTORS]
         mean, std = mean_std_over_factors(values)
-        assert (round(mean, 3), round(std, 3)) == PAPER_TEXT_SUMMARIES["rq1_clust_mean_std"][planner]
+        assert (round(mean, 3), round(std, 3)) == PAPER_TEXT_SUMMARIES["rq1_silhouette_mean_std"][planner]
         base = {f: paper_values(f"rq1/{f}", planner)[1] for f in FACTORS}
         for chain in "LR":
             level_6 = {f: paper_values(f"rq2/{f}/{chain}/6", planner)[1] for f in FACTORS}
             percent, used, _ = mean_relative_change(base, level_6)
-            expected = PAPER_TEXT_SUMMARIES["rq2_clust_change_percent"][planner][chain]
+            expected = PAPER_TEXT_SUMMARIES["rq2_silhouette_change_percent"][planner][chain]
             assert round(percent, 1) == expected and len(used) == 5
         gap_4 = {f: paper_values(f"rq3/{f}/4", planner)[1] for f in FACTORS}
         percent, _, _ = mean_relative_change(base, gap_4)
-        assert round(percent, 1) == PAPER_TEXT_SUMMARIES["rq3_clust_change_percent"][planner]
+        assert round(percent, 1) == PAPER_TEXT_SUMMARIES["rq3_silhouette_change_percent"][planner]
     assert paper_results()["rq1_full_range"]["_summary"]["cem_mean_clust"] == "0.896 +- 0.038"
 
 
@@ -268,18 +269,27 @@ def test_relative_change_leaves_out_a_non_positive_base():
     assert mean_relative_change({"mass": 0.5}, {"size": 0.5})[0] is None
 
 
-def test_legacy_keys_are_read_and_written_as_the_new_ones(tmp_path):
-    out = tmp_path / "legacy"
-    rows = write_results_folder(out, rq="rq1", planner="cem", cells={"rq1/mass": 0.9},
-                                legacy=True)
-    folder = read_results_folder(out)
-    assert [row["silhouette"] for row in folder.rows] == [0.9, pytest.approx(0.8)]
-    assert "c" not in folder.rows[0] and folder.rows[1]["degenerate"] == "one cluster"
-    table = write_results(out, rows, rq="rq1")
-    assert "| 0.95 ± 0.05 (paper 1.00) | 0.850 ± 0.050 (paper 0.909) | 2 (1/0) |" in table
+def test_results_files_name_the_scores_f1_silhouette_and_reward_only(tmp_path):
+    out = tmp_path / "run"
+    rows = write_results_folder(out, rq="rq1", planner="cem", cells={"rq1/mass": 0.9})
+    write_results(out, rows, rq="rq1")
     written = json.loads((out / "results.json").read_text())
-    assert {"f1", "silhouette", "reward"} <= set(written[0]) and "s" not in written[0]
+    assert {"f1", "silhouette", "reward"} <= set(written[0])
     assert np.isclose(written[1]["reward"], 0.9 + 0.1 * 0.8)
+    with open(out / "summary.csv", newline="") as stream:
+        header = next(csv.reader(stream))
+    assert {"silhouette_mean", "silhouette_std", "reward_mean", "reward_std",
+            "paper_silhouette"} <= set(header)
+    old = {"c", "s", "r", "clust_mean", "clust_std", "r_mean", "r_std", "paper_clust"}
+    assert not old & (set(header) | set(written[0]))
+
+
+def test_a_folder_with_the_old_score_names_is_refused_naming_the_row(tmp_path):
+    out = tmp_path / "old"
+    write_results_folder(out, rq="rq1", planner="cem", cells={"rq1/mass": 0.9},
+                         keys=("c", "s", "r"))
+    with pytest.raises(ValueError, match="row 0 of .*results.json lacks f1, silhouette, reward"):
+        read_results_folder(out)
 
 
 def test_rows_are_read_from_the_cells_without_results_json(tmp_path):
