@@ -16,7 +16,7 @@ def push_plan() -> np.ndarray:
 @pytest.fixture(scope="session")
 def hold_plan() -> np.ndarray:
     """A (6, 9) plan holding the start pose: the fingers never touch the cube."""
-    from cc_drake.systems.plan_source import JOINT_HIGH, JOINT_LOW, START_POSITIONS
+    from cc_drake.episode import JOINT_HIGH, JOINT_LOW, START_POSITIONS
 
     action = 2.0 * (START_POSITIONS - JOINT_LOW) / (JOINT_HIGH - JOINT_LOW) - 1.0
     return np.tile(action, (6, 1))

@@ -31,13 +31,7 @@ def build_parser() -> argparse.ArgumentParser:
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
     subparsers.required = True
     for name in _COMMANDS:
-        try:
-            module = importlib.import_module(f"cc_drake.cli.{name}")
-        except ModuleNotFoundError as error:
-            if error.name != f"cc_drake.cli.{name}":
-                raise
-            continue
-        module.add_parser(subparsers)
+        importlib.import_module(f"cc_drake.cli.{name}").add_parser(subparsers)
     return parser
 
 

@@ -59,7 +59,7 @@ ASSIGNMENTS = ("nearest", "threshold", "medoids", "auto")
 RULES = ("threshold", "nearest", "medoids")
 """The rules "auto" chooses from, in its tie order."""
 
-__all__ = ["ASSIGNMENTS", "Decision", "NodeClassifier", "child_id", "node_depth", "node_ids", "split"]
+__all__ = ["ASSIGNMENTS", "Decision", "NodeClassifier", "child_id", "node_ids", "split"]
 
 ROOT = "r"
 
@@ -79,11 +79,6 @@ def node_ids(depth: int) -> list[str]:
 
 def child_id(node: str, half: int) -> str:
     return f"{node}{int(half)}"
-
-
-def node_depth(node: str) -> int:
-    """Decisions above the node: 0 for the root."""
-    return len(node) - 1
 
 
 def split(interval: tuple[float, float], half: int | None = None):

@@ -13,18 +13,13 @@ from __future__ import annotations
 
 import numpy as np
 
-from cc_drake.episode import (  # noqa: F401 (re-exported: the names' old home)
-    ACTION_DIM,
+from cc_drake.episode import (
     EPISODE_DURATION,
     FRAME_PERIOD,
     FRAMES_PER_KNOT,
     HORIZON,
-    JOINT_HIGH,
-    JOINT_LOW,
-    NUM_FRAMES,
     START_POSITIONS,
     plan_to_joint_targets,
-    validate_plan,
 )
 
 

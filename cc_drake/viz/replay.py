@@ -206,7 +206,7 @@ class DisplayScene:
 def _Frames(rollout, factors) -> tuple[np.ndarray, np.ndarray]:
     """(N, 199, 9) robot and (N, 199, 7) cube positions from t = 0, holding the
     last finite frame after a failure."""
-    from cc_drake.systems.plan_source import START_POSITIONS
+    from cc_drake.episode import START_POSITIONS
 
     count = len(factors)
     robot = np.concatenate(

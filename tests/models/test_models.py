@@ -6,6 +6,7 @@ from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
 from pydrake.systems.framework import DiagramBuilder
 
+from cc_drake.episode import START_POSITIONS
 from cc_drake.models import (
     CUBE_URL,
     STAGE_URL,
@@ -13,7 +14,6 @@ from cc_drake.models import (
     configure_parser,
     model_path,
 )
-from cc_drake.systems.plan_source import START_POSITIONS
 
 # docs/design.md#scene: fingertip centres at q = [0, pi/4, -pi/4] per finger.
 EXPECTED_TIPS = {

@@ -12,7 +12,7 @@ RESTING = Factors(mass=0.1, size=0.065)
 
 def _resting_contacts(config: SceneConfig, factors=RESTING):
     """The cube after 0.3 s on the table with the fingers away: (z, contact results)."""
-    from cc_drake.systems.plan_source import JOINT_HIGH, JOINT_LOW, START_POSITIONS
+    from cc_drake.episode import JOINT_HIGH, JOINT_LOW, START_POSITIONS
 
     hold = np.tile(2.0 * (START_POSITIONS - JOINT_LOW) / (JOINT_HIGH - JOINT_LOW) - 1.0, (6, 1))
     variation = Variation(factors, config)

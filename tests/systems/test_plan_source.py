@@ -3,15 +3,15 @@
 import numpy as np
 import pytest
 
-from cc_drake.systems.plan_source import (
+from cc_drake.episode import (
     FRAME_PERIOD,
     FRAMES_PER_KNOT,
     JOINT_HIGH,
     JOINT_LOW,
     plan_to_joint_targets,
-    plan_trajectory,
     validate_plan,
 )
+from cc_drake.systems.plan_source import plan_trajectory
 
 
 def test_actions_map_to_the_joint_range():

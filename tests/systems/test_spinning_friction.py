@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from cc_drake import Factors
+from cc_drake.episode import FRAME_PERIOD
 from cc_drake.scene import SceneConfig, Variation
-from cc_drake.systems.plan_source import FRAME_PERIOD
 
 MODELS = ("table", "per_contact")
 
