@@ -18,9 +18,9 @@ object of the batch, so a batch episode is 6 steps, and SB3's ``PPO`` collects
 the default 10 + 10 fit and 10 + 10 evaluation objects (40 diagrams) that is 13,653
 Drake episodes of 0.792 s. Measured on this 2-core machine under a load of ~12 (the
 default scene then: 2 ms step with the torque hold; threads, 2 workers): a batch
-episode took 64 s (25 s of process time), so SB3's default rollout would take ~6 hours here; at a quiet
-core's ~76 ms an episode (the README's figure) it is ~341 × 40 × 76 ms / 2 ≈ 9 minutes
-(computed, not measured). Pass ``n_steps`` as a multiple of 6 sized to the budget:
+episode took 64 s (25 s of process time), so SB3's default rollout would take ~6 hours here; at
+the README's 145 ms an episode on one core (today's default scene: 4 ms step) it is
+~341 × 40 × 145 ms / 2 ≈ 16 minutes on 2 cores (computed, not measured). Pass ``n_steps`` as a multiple of 6 sized to the budget:
 :class:`cc_drake.planners.ppo.PPOPlanner` sets it to 6 × ``episodes_per_update``
 (default 5 batch episodes an update; docs/ppo.md).
 """

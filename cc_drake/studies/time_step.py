@@ -177,7 +177,8 @@ def run_transfer_check(result_dir, *, steps=(0.001, 0.0005), seeds=None,
         seeds: experiment seeds to check (e.g. ``(0,)``); ``None`` for all.
     Returns:
         One row per cell, seed and step: ``cell, seed, step_ms, f1, silhouette`` and the
-        result at the default step from ``test_scores.json`` (``f1_default, silhouette_default``).
+        result the run recorded at its own step in ``test_scores.json`` (``recorded_f1,
+        recorded_silhouette``).
     Raises:
         ValueError: not a results folder, or no finished cell for those seeds (before
             anything is simulated).
@@ -198,7 +199,7 @@ def run_transfer_check(result_dir, *, steps=(0.001, 0.0005), seeds=None,
         scenario = read_scenario(seed_dir / "scenario.yaml")
         sets = sample_object_sets(scenario)
         plan = np.load(seed_dir / "best_plan.npy")
-        default = json.loads((seed_dir / "test_scores.json").read_text())
+        recorded = json.loads((seed_dir / "test_scores.json").read_text())
         objects = list(sets.fit.factors) + list(sets.test.factors)
         n_fit = len(sets.fit.factors)
         for step in steps:
@@ -210,16 +211,16 @@ def run_transfer_check(result_dir, *, steps=(0.001, 0.0005), seeds=None,
                                    result.trajectories[n_fit:], sets.test.labels)
             rows.append({"cell": seed_dir.parent.name, "seed": seed_dir.name,
                          "step_ms": step * 1e3, "f1": score.f1, "silhouette": score.silhouette,
-                         "f1_default": default["f1"],
-                         "silhouette_default": default["silhouette"]})
+                         "recorded_f1": recorded["f1"],
+                         "recorded_silhouette": recorded["silhouette"]})
     return rows
 
 
 def format_transfer_rows(rows) -> str:
     """The rows of :func:`run_transfer_check` as a markdown table."""
-    lines = ["| cell | seed | step | test F1 | test S | at the default step: F1 | S |",
+    lines = ["| cell | seed | step | test F1 | test S | at the run's step: F1 | S |",
              "|---|---|---|---|---|---|---|"]
     lines += [f"| {row['cell']} | {row['seed']} | {row['step_ms']:g} ms | {row['f1']:.2f} | "
-              f"{row['silhouette']:.3f} | {row['f1_default']:.2f} | {row['silhouette_default']:.3f} |"
+              f"{row['silhouette']:.3f} | {row['recorded_f1']:.2f} | {row['recorded_silhouette']:.3f} |"
               for row in rows]
     return "\n".join(lines) + "\n"

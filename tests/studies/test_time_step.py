@@ -13,7 +13,7 @@ def test_transfer_check_at_the_runs_own_step_gives_the_runs_test_score(tiny_run)
     (row,) = run_transfer_check(tiny_run, steps=(0.004,))  # the default step, the run's own
     assert (row["cell"], row["seed"], row["step_ms"]) == ("rq1_mass", "seed_0", 4.0)
     assert (row["f1"], row["silhouette"]) == pytest.approx((scores["f1"], scores["silhouette"]))
-    assert (row["f1_default"], row["silhouette_default"]) == (scores["f1"], scores["silhouette"])
+    assert (row["recorded_f1"], row["recorded_silhouette"]) == (scores["f1"], scores["silhouette"])
     assert "| rq1_mass | seed_0 | 4 ms |" in format_transfer_rows([row])
 
 
