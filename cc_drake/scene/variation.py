@@ -63,12 +63,14 @@ class Variation:
         self.robot, self.cube, self.cube_body = (
             self.scene.robot, self.scene.cube, self.scene.cube_body)
         self.spinning_friction = self.scene.spinning_friction
-        self.plan_source = PlanSource(builder, self.scene.GetInputPort("joint_targets"))
-        self.cube_logger = LogVectorOutput(
-            self.scene.GetOutputPort("cube_state"), builder, publish_period=FRAME_PERIOD)
+        # The scene's ports first, then the plan source and the loggers connected to them.
+        joint_targets = self.scene.GetInputPort("joint_targets")
+        cube_state = self.scene.GetOutputPort("cube_state")
+        robot_state = self.scene.GetOutputPort("robot_state")
+        self.plan_source = PlanSource(builder, joint_targets)
+        self.cube_logger = LogVectorOutput(cube_state, builder, publish_period=FRAME_PERIOD)
         self.cube_logger.set_name("cube_logger")
-        self.robot_logger = LogVectorOutput(
-            self.scene.GetOutputPort("robot_state"), builder, publish_period=FRAME_PERIOD)
+        self.robot_logger = LogVectorOutput(robot_state, builder, publish_period=FRAME_PERIOD)
         self.robot_logger.set_name("robot_logger")
         self.diagram = builder.Build()
         self.diagram.set_name("cc_drake_variation")
