@@ -20,17 +20,21 @@ import shutil
 import sys
 from pathlib import Path
 
-TOP_FILES = ("config.yaml", "versions.json", "results.json", "results.csv", "summary.csv",
-             "table.md")
-SEED_FILES = ("scenario.yaml", "iterations.csv", "test_scores.json", "best_plan.npy",
-              "learning_curve.csv", "ppo_updates.csv", "ppo_summary.json",
-              "rescored_original.json")
+from cc_drake.experiment.layout import ResultsPaths, SeedPaths
+from cc_drake.experiment.rescore import RESCORED_NAME
+
+TOP_FILES = (ResultsPaths.CONFIG, ResultsPaths.VERSIONS, ResultsPaths.RESULTS_JSON,
+             ResultsPaths.RESULTS_CSV, ResultsPaths.SUMMARY, ResultsPaths.TABLE)
+SEED_FILES = (SeedPaths.SCENARIO, SeedPaths.ITERATIONS, SeedPaths.TEST_SCORES,
+              SeedPaths.BEST_PLAN, "learning_curve.csv", "ppo_updates.csv", "ppo_summary.json",
+              RESCORED_NAME)
 PLOT_FILES = ("xy_paths.png", "search_curve.png")
 
 
 def light_files(folder: Path) -> list[Path]:
     """The files of ``folder`` to publish, relative to it (a results folder or ValueError)."""
-    if not (folder / "config.yaml").is_file() or not (folder / "cells").is_dir():
+    paths = ResultsPaths(folder)
+    if not paths.config.is_file() or not paths.cells.is_dir():
         raise ValueError(f"{folder} is not a results folder of cc-drake experiment "
                          "(no config.yaml or cells/)")
     chosen = [folder / name for name in TOP_FILES if (folder / name).is_file()]

@@ -89,8 +89,9 @@ def _scene_of(result_dir: Path):
     import sys
 
     from cc_drake.experiment.config import load_config
+    from cc_drake.experiment.layout import ResultsPaths
 
-    saved = result_dir / "config.yaml"
+    saved = ResultsPaths(result_dir).config
     if not saved.is_file():
         raise ValueError(f"{result_dir} is not a results folder: it has no config.yaml")
     try:

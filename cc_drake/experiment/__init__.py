@@ -2,7 +2,8 @@
 
 - :class:`ExperimentConfig` (typed YAML), :func:`profile_config`, :func:`resolve_config`,
   :func:`load_config`: what to run.
-- :func:`run_experiment`: cells x seeds -> search -> test scores -> the results folder.
+- :func:`run_experiment`: cells x seeds -> search -> test scores -> the results folder;
+  :func:`run_seed` one of them (:class:`WorkItem`).
 - :class:`PlanObjective`: plans -> rollouts on fit + eval objects -> rewards.
 - :class:`Planner`, :class:`SearchProblem`, :class:`SearchOutcome`,
   :class:`IterationRow`: the interface a planner implements to plug in
@@ -31,7 +32,8 @@ from cc_drake.experiment.protocol import (
     SearchOutcome,
     SearchProblem,
 )
-from cc_drake.experiment.runner import ExperimentReport, WorkItem, run_experiment
+from cc_drake.experiment.runner import ExperimentReport, run_experiment
+from cc_drake.experiment.seed_job import WorkItem, run_seed
 
 __all__ = [
     "ITERATION_COLUMNS",
@@ -53,5 +55,6 @@ __all__ = [
     "profile_config",
     "resolve_config",
     "run_experiment",
+    "run_seed",
 ]
 

@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from cc_drake.experiment.files import read_json, write_csv_atomic, write_json_atomic
+from cc_drake.experiment.layout import SeedPaths
 from cc_drake.experiment.protocol import ITERATION_COLUMNS, IterationRow
 
 __all__ = ["CHECKPOINT_FORMAT", "CheckpointStore"]
@@ -38,8 +39,8 @@ class CheckpointStore:
 
     def __init__(self, directory: Path, *, identity: Mapping[str, Any]):
         self.directory = Path(directory)
-        self.path = self.directory / "checkpoint.json"
-        self.csv_path = self.directory / "iterations.csv"
+        self.path = SeedPaths(directory).checkpoint
+        self.csv_path = SeedPaths(directory).iterations
         self.identity = dict(identity)
         self.rows: list[IterationRow] = []
         self._state: dict[str, Any] | None = None

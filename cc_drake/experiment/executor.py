@@ -1,7 +1,8 @@
 """Where the cells x seeds of an experiment run: here, one after another, or as Ray tasks.
 
-Both executors run the same function on each :class:`~cc_drake.experiment.runner.WorkItem`
-(the runner's ``run_item(item, *, quiet, on_iteration)``, which searches, checkpoints
+Both executors run the same function on each :class:`~cc_drake.experiment.seed_job.WorkItem`
+(:func:`~cc_drake.experiment.seed_job.run_seed` with the run's options bound, called as
+``run_item(item, *, quiet, on_iteration)``; it searches, checkpoints
 through :class:`~cc_drake.experiment.checkpoint.CheckpointStore` and writes the seed's
 files) and yield ``(index, row)`` as items finish.
 
@@ -33,6 +34,8 @@ from pathlib import Path
 from typing import Any
 
 from cc_drake.experiment.files import write_bytes_atomic
+from cc_drake.experiment.layout import SeedPaths
+from cc_drake.experiment.manifest import MANIFEST_NAME
 
 __all__ = ["EXECUTORS", "MAX_DEATHS_IN_A_ROW", "FolderMirror", "LocalExecutor", "RayExecutor",
            "apply_changes", "make_executor"]
@@ -40,7 +43,7 @@ __all__ = ["EXECUTORS", "MAX_DEATHS_IN_A_ROW", "FolderMirror", "LocalExecutor", 
 EXECUTORS = ("local", "ray")
 MAX_DEATHS_IN_A_ROW = 3
 """Deaths of one cell's task, with no finished iteration between, before the run stops."""
-_LAST = ("checkpoint.json", "iterations.csv", "test_scores.json", "manifest.json")
+_LAST = (SeedPaths.CHECKPOINT, SeedPaths.ITERATIONS, SeedPaths.TEST_SCORES, MANIFEST_NAME)
 """Written after the other files of a change, in this order (each refers to the ones
 before it; manifest.json, listing them all, marks the seed done)."""
 

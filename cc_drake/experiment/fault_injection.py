@@ -45,12 +45,15 @@ from typing import Any
 
 import numpy as np
 
+from cc_drake.experiment.layout import ResultsPaths, SeedPaths
+from cc_drake.experiment.manifest import MANIFEST_NAME
+
 __all__ = ["compare_results", "run_fault_injection"]
 
 TIMING_KEYS = ("seconds", "sim_seconds", "score_seconds", "timing", "test_seconds",
                "build_seconds", "search_seconds")
-BITWISE = ("best_plan.npy", "test_trajectories.npy", "test_labels.npy", "test_factors.npy",
-           "scenario.yaml")
+BITWISE = (SeedPaths.BEST_PLAN, SeedPaths.TEST_TRAJECTORIES, SeedPaths.TEST_LABELS,
+           SeedPaths.TEST_FACTORS, SeedPaths.SCENARIO)
 
 
 def _command(out: Path, args: list[str]) -> list[str]:
@@ -94,12 +97,12 @@ def _workers(pid: int) -> list[int]:
 def _progress(out: Path) -> dict[str, Any]:
     """Iterations checkpointed and seeds finished so far in a results folder."""
     iterations, finished = 0, 0
-    for seed in sorted((out / "cells").glob("*/seed_*")) if (out / "cells").exists() else []:
+    for seed in ResultsPaths(out).seed_folders():
         try:
-            iterations += len(json.loads((seed / "checkpoint.json").read_text())["rows"])
+            iterations += len(json.loads(seed.checkpoint.read_text())["rows"])
         except (OSError, ValueError, KeyError):
             pass
-        finished += (seed / "manifest.json").exists()
+        finished += (seed.path / MANIFEST_NAME).exists()
     return {"iterations": iterations, "finished_seeds": finished}
 
 
@@ -113,7 +116,8 @@ class _Reference:
         self.interruptions: list[int] = []
 
     def poll(self) -> None:
-        if self.first is None and any((self.out / "cells").glob("*/seed_*/checkpoint.json")):
+        if self.first is None and any(seed.checkpoint.exists() for seed
+                                      in ResultsPaths(self.out).seed_folders()):
             self.first = time.monotonic() - self.start
         code = self.process.poll()
         if code in (130, 143, -signal.SIGTERM, -signal.SIGINT) and len(self.interruptions) < 5:
@@ -145,9 +149,8 @@ def _reference_timing(out: Path, process, start: float, first: float | None) -> 
     if process.returncode != 0:
         raise RuntimeError(f"the reference run failed (exit {process.returncode}): {error}")
     seconds = time.monotonic() - start
-    iteration = float(np.median([row["seconds"] for seed in (out / "cells").glob("*/seed_*")
-                                 for row in json.loads((seed / "checkpoint.json")
-                                                       .read_text())["rows"]]))
+    iteration = float(np.median([row["seconds"] for seed in ResultsPaths(out).seed_folders()
+                                 for row in json.loads(seed.checkpoint.read_text())["rows"]]))
     return {"seconds": seconds, "first_checkpoint_seconds": first or seconds,
             "iteration_seconds": iteration}
 
@@ -312,14 +315,15 @@ def compare_results(faulted: Path, reference: Path) -> dict[str, Any]:
     """What differs between two results folders of one config, timings aside."""
     faulted, reference = Path(faulted), Path(reference)
     differences, compared = [], []
-    seeds = sorted(p.relative_to(reference) for p in (reference / "cells").glob("*/seed_*"))
+    seeds = sorted(seed.path.relative_to(reference)
+                   for seed in ResultsPaths(reference).seed_folders())
     for seed in seeds:
         for name in BITWISE:
             compared.append(f"{seed}/{name}")
             a, b = faulted / seed / name, reference / seed / name
             if not a.is_file() or a.read_bytes() != b.read_bytes():
                 differences.append(f"{seed}/{name}")
-        for name in ("checkpoint.json", "test_scores.json"):
+        for name in (SeedPaths.CHECKPOINT, SeedPaths.TEST_SCORES):
             compared.append(f"{seed}/{name}")
             try:
                 a, b = (json.loads((d / seed / name).read_text()) for d in (faulted, reference))
@@ -328,12 +332,12 @@ def compare_results(faulted: Path, reference: Path) -> dict[str, Any]:
                 continue
             if _without_timing(a) != _without_timing(b):
                 differences.append(f"{seed}/{name}")
-    compared.append("results.json")
+    compared.append(ResultsPaths.RESULTS_JSON)
     try:
-        a, b = (json.loads((d / "results.json").read_text()) for d in (faulted, reference))
+        a, b = (json.loads(ResultsPaths(d).results_json.read_text()) for d in (faulted, reference))
         if _without_timing(a) != _without_timing(b):
-            differences.append("results.json")
+            differences.append(ResultsPaths.RESULTS_JSON)
     except (OSError, ValueError):
-        differences.append("results.json")
+        differences.append(ResultsPaths.RESULTS_JSON)
     return {"equal": not differences and bool(seeds), "differences": differences,
             "compared": compared, "faulted": faulted}

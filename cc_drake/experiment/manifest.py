@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from cc_drake.experiment.files import write_json_atomic
+from cc_drake.experiment.layout import SeedPaths
 
 __all__ = ["FINISHED_MARKERS", "MANIFEST_FORMAT", "MANIFEST_NAME", "Damage", "FolderCheck",
            "check_manifest", "file_sha256", "listed_files", "remove_manifest",
@@ -30,7 +31,7 @@ __all__ = ["FINISHED_MARKERS", "MANIFEST_FORMAT", "MANIFEST_NAME", "Damage", "Fo
 
 MANIFEST_NAME = "manifest.json"
 MANIFEST_FORMAT = "cc-drake-manifest/1"
-FINISHED_MARKERS = ("test_scores.json", "node.json", "fidelity.json")
+FINISHED_MARKERS = (SeedPaths.TEST_SCORES, "node.json", "fidelity.json")
 """Files that mark a seed, a tree node or a fidelity run as finished (written just
 before the manifest): one without a manifest beside it cannot be verified."""
 

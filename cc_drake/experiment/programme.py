@@ -36,7 +36,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from cc_drake.experiment.config import PLANNERS, RESEARCH_QUESTIONS, ExperimentConfig
-from cc_drake.experiment.results import cell_folder_name
+from cc_drake.experiment.layout import ResultsPaths
 
 __all__ = ["DEFAULT_EPISODE_SECONDS", "Part", "Price", "plan_programme", "price"]
 
@@ -149,12 +149,12 @@ def episodes_per_item(config: ExperimentConfig) -> tuple[int, int]:
 
 
 def _finished(folder: Path, cell: str, seed: int) -> Path | None:
-    path = folder / "cells" / cell_folder_name(cell) / f"seed_{seed}" / "test_scores.json"
+    path = ResultsPaths(folder).seed(cell, seed).test_scores
     return path if path.is_file() else None
 
 
 def _iterations_done(folder: Path, cell: str, seed: int) -> int:
-    path = folder / "cells" / cell_folder_name(cell) / f"seed_{seed}" / "checkpoint.json"
+    path = ResultsPaths(folder).seed(cell, seed).checkpoint
     if not path.is_file():
         return 0
     try:
@@ -269,10 +269,10 @@ def run_programme(parts: Sequence[Part], *, quiet: bool = False, stream=None,
     stream = sys.stderr if stream is None else stream
     with Progress(parts, price(parts), stream=stream, interval=progress_interval):
         for part in parts:
-            reuse = [folder for folder in part.reuse if (folder / "config.yaml").is_file()]
+            reuse = [folder for folder in part.reuse if ResultsPaths(folder).config.is_file()]
             run_experiment(config=part.config, out=part.out, reuse=reuse, quiet=quiet,
                            **options)
     for folder, (config, sources) in joined_configs(parts).items():
         run_experiment(config=config, out=folder, reuse=sources, reuse_only=True, quiet=True)
     folders = list(dict.fromkeys(part.joined for part in parts))
-    return [folder for folder in folders if (folder / "results.json").is_file()]
+    return [folder for folder in folders if ResultsPaths(folder).results_json.is_file()]

@@ -27,6 +27,7 @@ from typing import Any
 import numpy as np
 
 from cc_drake.experiment.files import read_json, write_json_atomic
+from cc_drake.experiment.layout import ResultsPaths, SeedPaths
 
 __all__ = ["RESCORED_NAME", "like_with_like_markdown", "rescore_folder", "rescore_seed"]
 
@@ -42,11 +43,11 @@ def rescore_seed(seed_dir: str | Path, *, scene, backend: str = "threads",
     from cc_drake.scenarios import read_scenario, sample_object_sets
     from cc_drake.scoring import Scorer, ScorerConfig
 
-    seed_dir = Path(seed_dir)
-    scores = read_json(seed_dir / "test_scores.json", what="test scores")
-    plan = np.load(seed_dir / "best_plan.npy")
-    sets = sample_object_sets(read_scenario(seed_dir / "scenario.yaml"))
-    saved = seed_dir / "test_trajectories.npy"
+    seed = SeedPaths(seed_dir)
+    scores = read_json(seed.test_scores, what="test scores")
+    plan = np.load(seed.best_plan)
+    sets = sample_object_sets(read_scenario(seed.scenario))
+    saved = seed.test_trajectories
     factors = [*sets.fit.factors, *([] if saved.is_file() else sets.test.factors)]
     with RolloutEngine(factors, backend=backend, workers=workers, config=scene) as engine:
         rollout = engine.run(plan)[0]
@@ -66,7 +67,7 @@ def rescore_seed(seed_dir: str | Path, *, scene, backend: str = "threads",
                            "degenerate": original.degenerate},
               "reproduced": bool(reproduced),
               "test_trajectories": "saved" if saved.is_file() else "simulated again"}
-    write_json_atomic(seed_dir / RESCORED_NAME, result)
+    write_json_atomic(seed.path / RESCORED_NAME, result)
     return result
 
 
@@ -75,18 +76,17 @@ def rescore_folder(folder: str | Path, *, cells: Sequence[str] | None = None,
     """:func:`rescore_seed` for every finished seed of a results folder (or its docs
     copy) without ``rescored_original.json``; returns every seed's result, in order."""
     from cc_drake.experiment.config import load_config
-    from cc_drake.experiment.results import finished_seed_dirs
+    from cc_drake.experiment.results import finished_seeds
 
-    folder = Path(folder)
-    seed_dirs = finished_seed_dirs(folder, cells=cells)
-    scene = load_config(folder / "config.yaml").scene
+    seeds = finished_seeds(folder, cells=cells)
+    scene = load_config(ResultsPaths(folder).config).scene
     results = []
-    for seed_dir in seed_dirs:
-        path = seed_dir / RESCORED_NAME
+    for seed in seeds:
+        path = seed.path / RESCORED_NAME
         if path.is_file():
             results.append(read_json(path, what="rescored scores"))
         else:
-            results.append(rescore_seed(seed_dir, scene=scene, backend=backend,
+            results.append(rescore_seed(seed.path, scene=scene, backend=backend,
                                         workers=workers))
     return results
 
@@ -101,13 +101,11 @@ def like_with_like_markdown(folders: Sequence[Any]) -> str:
     folders has ``rescored_original.json``."""
     from cc_drake.experiment.intervals import mean_interval
     from cc_drake.experiment.paper import paper_values
-    from cc_drake.experiment.results import cell_folder_name
 
     rows = []
     for folder in folders:
         for cell in dict.fromkeys(row["cell"] for row in folder.rows):
-            files = sorted((Path(folder.path) / "cells" / cell_folder_name(cell)).glob(
-                f"seed_*/{RESCORED_NAME}"))
+            files = sorted(ResultsPaths(folder.path).cell(cell).glob(f"seed_*/{RESCORED_NAME}"))
             if not files:
                 continue
             seeds = [json.loads(path.read_text(encoding="utf-8")) for path in files]

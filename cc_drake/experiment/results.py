@@ -1,18 +1,8 @@
-"""The results folder (docs/design.md#interfaces): versions, per-seed rows, the summary and ``table.md``.
+"""The results folder's contents: versions, per-seed rows, the summary and ``table.md``.
 
-::
-
-    DIR/config.yaml                 the resolved ExperimentConfig (plain YAML)
-    DIR/versions.json               cc_drake, drake, numpy, torch, python, git sha
-    DIR/cells/<cell>/seed_<k>/      scenario.yaml, checkpoint.json, iterations.csv,
-                                    best_plan.npy, test_scores.json,
-                                    test_trajectories.npy, test_labels.npy
-    DIR/results.json, results.csv   one row per cell x seed (RESULT_COLUMNS)
-    DIR/summary.csv                 per cell: mean ± std over seeds, the paper's values,
-                                    seed counts, ranges (SUMMARY_COLUMNS)
-    DIR/table.md                    the paper's table layout, the paper's value beside ours
-
-Standard deviations are over seeds with ddof = 0 (0 for a single seed). The scores are
+Its paths are :mod:`cc_drake.experiment.layout`'s; ``results.json`` and ``results.csv``
+hold one row per cell x seed (RESULT_COLUMNS), ``summary.csv`` per cell the mean ± std
+over seeds, the paper's values, seed counts and ranges (SUMMARY_COLUMNS). Standard deviations are over seeds with ddof = 0 (0 for a single seed). The scores are
 ``f1``, ``silhouette`` and ``reward`` everywhere (rows, test_scores.json, the summary's
 ``<score>_mean``/``<score>_std``). The tables themselves are :mod:`cc_drake.experiment.tables`.
 
@@ -41,6 +31,7 @@ from cc_drake.experiment.files import (
     write_json_atomic,
     write_text_atomic,
 )
+from cc_drake.experiment.layout import ResultsPaths, SeedPaths
 from cc_drake.experiment.paper import (
     format_range_groups,
     paper_range,
@@ -55,8 +46,8 @@ __all__ = [
     "SCORES",
     "SUMMARY_COLUMNS",
     "attach_seed_details",
-    "cell_folder_name",
     "cell_scenarios",
+    "finished_seeds",
     "render_table",
     "software_versions",
     "summarize",
@@ -75,11 +66,6 @@ SUMMARY_COLUMNS: tuple[str, ...] = (
 SCORES: tuple[str, ...] = ("f1", "silhouette", "reward")
 """The test scores of a seed, by the names every file and message of a results folder uses."""
 REQUIRED_KEYS: tuple[str, ...] = ("rq", "cell", "planner", "seed", *SCORES)
-
-
-def cell_folder_name(cell: str) -> str:
-    """The folder of a cell: its scenario name with "/" replaced by "_" (rq1_mass)."""
-    return cell.replace("/", "_")
 
 
 def software_versions() -> dict[str, Any]:
@@ -113,18 +99,14 @@ def software_versions() -> dict[str, Any]:
     return versions
 
 
-def _seed_folder(out: Path, cell: str, seed: int) -> Path:
-    return Path(out) / "cells" / cell_folder_name(cell) / f"seed_{seed}"
-
-
 def attach_seed_details(out: Path, rows: Iterable[Mapping[str, Any]]) -> list[dict[str, Any]]:
     """The rows with ``degenerate`` and ``n_failed`` taken from each seed's
     ``test_scores.json`` where the row lacks them (rows of older runners did); left out
     when that file lacks them too (unknown, shown as "?")."""
-    completed = []
+    completed, folder = [], ResultsPaths(out)
     for row in rows:
         row = dict(row)
-        path = _seed_folder(out, row["cell"], row["seed"]) / "test_scores.json"
+        path = folder.seed(row["cell"], row["seed"]).test_scores
         if ("degenerate" not in row or "n_failed" not in row) and path.is_file():
             scores = read_json(path, what="test scores")
             if isinstance(scores, Mapping):
@@ -135,28 +117,23 @@ def attach_seed_details(out: Path, rows: Iterable[Mapping[str, Any]]) -> list[di
     return completed
 
 
-def _seed_number(seed_dir: Path) -> int:
-    """k of a ``seed_<k>`` folder (-1 for another name), to sort seeds by number."""
-    suffix = seed_dir.name.removeprefix("seed_")
-    return int(suffix) if suffix.isdigit() else -1
-
-
 def cell_scenarios(out: Path, cells: Iterable[str]) -> dict[str, Any]:
     """Each cell's scenario, read from the ``scenario.yaml`` of its lowest seed that has
     one (the ranges are the same for every seed); cells without one are left out."""
     from cc_drake.scenarios import read_scenario
 
-    scenarios = {}
+    scenarios, folder = {}, ResultsPaths(out)
     for cell in dict.fromkeys(cells):
-        folder = Path(out) / "cells" / cell_folder_name(cell)
-        files = sorted(folder.glob("seed_*/scenario.yaml"), key=lambda p: _seed_number(p.parent))
+        seeds = sorted((SeedPaths(path) for path in folder.cell(cell).glob("seed_*")),
+                       key=lambda seed: seed.number)
+        files = [seed.scenario for seed in seeds if seed.scenario.is_file()]
         if files:
             scenarios[cell] = read_scenario(files[0])
     return scenarios
 
 
-def finished_seed_dirs(result_dir, *, cells: Iterable[str] | None = None,
-                       seeds: Iterable[int] | None = None) -> list[Path]:
+def finished_seeds(result_dir, *, cells: Iterable[str] | None = None,
+                   seeds: Iterable[int] | None = None) -> list[SeedPaths]:
     """The ``cells/<cell>/seed_<k>`` folders of a results folder (or its docs copy) whose
     search finished (``best_plan.npy`` and ``test_scores.json``), sorted by cell then seed.
 
@@ -168,24 +145,22 @@ def finished_seed_dirs(result_dir, *, cells: Iterable[str] | None = None,
         ValueError: ``result_dir`` has no ``config.yaml`` or ``cells/``, a named cell
             has no finished seed (the message lists those that do), or nothing is left.
     """
-    result_dir = Path(result_dir)
-    if not (result_dir / "config.yaml").is_file() or not (result_dir / "cells").is_dir():
+    folder = ResultsPaths(result_dir)
+    if not folder.config.is_file() or not folder.cells.is_dir():
         raise ValueError(f"{result_dir} is not a results folder of cc-drake experiment "
                          "(no config.yaml or cells/)")
 
-    found = sorted((d for d in result_dir.glob("cells/*/seed_*")
-                    if (d / "best_plan.npy").is_file() and (d / "test_scores.json").is_file()),
-                   key=lambda d: (d.parent.name, _seed_number(d)))
+    found = [seed for seed in folder.seed_folders() if seed.searched_and_tested()]
     if cells is not None:
         cells = set(cells)
-        unknown = sorted(cells - {d.parent.name for d in found})
+        unknown = sorted(cells - {seed.cell_folder for seed in found})
         if unknown:
             raise ValueError(f"cells {unknown}: not finished in {result_dir} (finished: "
-                             f"{sorted({d.parent.name for d in found})})")
-        found = [d for d in found if d.parent.name in cells]
+                             f"{sorted({seed.cell_folder for seed in found})})")
+        found = [seed for seed in found if seed.cell_folder in cells]
     if seeds is not None:
         seeds = set(seeds)
-        found = [d for d in found if _seed_number(d) in seeds]
+        found = [seed for seed in found if seed.number in seeds]
     if not found:
         raise ValueError(f"{result_dir}: no finished cell (no best_plan.npy with "
                          f"test_scores.json{' for seeds ' + str(sorted(seeds)) if seeds else ''})")
@@ -269,18 +244,18 @@ def write_results(out: Path, rows: Sequence[Mapping[str, Any]], *, rq: str) -> s
     ``degenerate`` and ``n_failed`` are filled in from the seeds' test_scores.json when a
     row lacks them. Raises ValueError for no rows.
     """
-    out = Path(out)
+    folder = ResultsPaths(out)
     if not rows:
         raise ValueError(f"{out}: no finished cell x seed to write results for")
     rows = attach_seed_details(out, rows)
-    write_json_atomic(out / "results.json", rows)
-    write_csv_atomic(out / "results.csv", RESULT_COLUMNS,
+    write_json_atomic(folder.results_json, rows)
+    write_csv_atomic(folder.results_csv, RESULT_COLUMNS,
                      [[_csv_value(row.get(k)) for k in RESULT_COLUMNS] for row in rows])
     summary = summarize(rows, scenarios=cell_scenarios(out, [row["cell"] for row in rows]))
-    write_csv_atomic(out / "summary.csv", SUMMARY_COLUMNS,
+    write_csv_atomic(folder.summary, SUMMARY_COLUMNS,
                      [[_csv_value(row[k]) for k in SUMMARY_COLUMNS] for row in summary])
     table = render_table(rq, summary)
-    write_text_atomic(out / "table.md", table)
+    write_text_atomic(folder.table, table)
     return table
 
 

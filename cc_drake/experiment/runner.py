@@ -1,17 +1,12 @@
 """The experiment runner: every cell (scenario) x seed, searched, tested and summarised.
 
-For each cell and seed (:class:`WorkItem`):
-
-1. draw the fit, eval and test objects (seeded, :func:`~cc_drake.experiment.config.derived_seeds`);
-2. build one :class:`~cc_drake.rollout.RolloutEngine` over fit + eval objects and let the
-   planner search with it (the engine is reused for every iteration), checkpointing
-   after every iteration;
-3. re-run the best plan on the fit objects (same engine) and, with a second engine built
-   only now, on the test objects; fit q_M on the fit trajectories and score the test
-   set: ``scorer.score(fit, fit_labels, test, test_labels)``;
-4. write the seed's files, then the folder's results, summary and table (the plots
-   are drawn by :func:`cc_drake.viz.plots.write_result_plots`, which the command line
-   calls after a run).
+For each cell and seed (:class:`~cc_drake.experiment.seed_job.WorkItem`, its objects and
+planner seeded by :func:`~cc_drake.experiment.config.derived_seeds`),
+:func:`~cc_drake.experiment.seed_job.run_seed` draws the fit, eval and test objects, lets
+the planner search on fit + eval, scores the best plan on the test set and writes the
+seed's files; after each seed the folder's results, summary and table are written (the
+plots are drawn by :func:`cc_drake.viz.plots.write_result_plots`, which the command line
+calls after a run).
 
 Everything is validated before anything is simulated: the config, the backend and
 worker count, the planner, the output folder (created, then a probe file written), a
@@ -41,71 +36,45 @@ import functools
 import os
 import shutil
 import sys
-import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import yaml
 
 from cc_drake.experiment.adapters import make_planner
-from cc_drake.experiment.checkpoint import CheckpointStore
 from cc_drake.experiment.config import ExperimentConfig, derived_seeds, run_differences
 from cc_drake.experiment.files import (
     WriteError,
     read_json,
     write_json_atomic,
-    write_npy_atomic,
     write_text_atomic,
 )
+from cc_drake.experiment.layout import ResultsPaths
 from cc_drake.experiment.lock import FolderLock
 from cc_drake.experiment.manifest import (
     MANIFEST_NAME,
     check_manifest,
     write_manifest,
 )
-from cc_drake.experiment.paper import cell_metadata
-from cc_drake.experiment.protocol import IterationRow, Planner
 from cc_drake.experiment.results import (
-    cell_folder_name,
     software_versions,
     write_results,
 )
+from cc_drake.experiment.seed_job import WorkItem, run_seed
 from cc_drake.experiment.seeds import (
     SeedAudit,
     audit_seed,
     clear_damaged,
     finished_row,
     legacy_problems,
-    results_row,
 )
 
-__all__ = ["ExperimentReport", "WorkItem", "run_experiment", "work_items"]
+__all__ = ["ExperimentReport", "run_experiment", "work_items"]
 
 BACKENDS = ("serial", "threads", "processes", "ray")
 SELECTION_KEYS = ("rq", "factor", "levels", "chains", "seed", "seeds")
-
-
-
-@dataclass(frozen=True)
-class WorkItem:
-    """One cell and seed: its scenario, seeds and folder ``DIR/cells/<cell>/seed_<k>``."""
-
-    scenario: Any
-    seed: int
-    objects_seed: int
-    planner_seed: int
-    directory: Path
-
-    @property
-    def cell(self) -> str:
-        return self.scenario.name
-
-    def identity(self, planner: str) -> dict[str, Any]:
-        return {"cell": self.cell, "seed": self.seed, "planner": planner,
-                "objects_seed": self.objects_seed, "planner_seed": self.planner_seed}
 
 
 @dataclass(frozen=True)
@@ -158,7 +127,7 @@ def run_experiment(
         audits = [audit_seed(item, planner, config) for item in items]
         copies = _reusable(items, audits, out, config, reuse)
         with runner:
-            write_text_atomic(out / "config.yaml", config.to_yaml())
+            write_text_atomic(ResultsPaths(out).config, config.to_yaml())
             _write_versions(out)
             rows = _settle(items, audits, copies, quiet=quiet)
             todo = [index for index, row in rows.items() if row is None]
@@ -167,7 +136,7 @@ def run_experiment(
                     print(f"--reuse-only: {len(todo)} of {len(items)} cells x seeds are not "
                           "finished in any folder and were not run", file=sys.stderr)
                 todo = []
-            run_item = functools.partial(_run_item, config=config, planner=planner,
+            run_item = functools.partial(run_seed, config=config, planner=planner,
                                          backend=backend, workers=workers)
             done = _finished_rows(rows)
             table = write_results(out, done, rq=config.rq) if done else ""
@@ -214,11 +183,11 @@ def _finished_rows(rows: dict[int, dict[str, Any] | None]) -> list[dict[str, Any
 
 def work_items(config: ExperimentConfig, out: Path) -> list[WorkItem]:
     """The cells x seeds of ``config``, cells in the paper's order, then seeds."""
-    items = []
+    items, folder = [], ResultsPaths(out)
     for scenario in config.scenarios():
         for seed in config.experiment_seeds:
             objects_seed, planner_seed = derived_seeds(seed, scenario.name)
-            directory = out / "cells" / cell_folder_name(scenario.name) / f"seed_{seed}"
+            directory = folder.seed(scenario.name, seed).path
             items.append(WorkItem(scenario, seed, objects_seed, planner_seed, directory))
     return items
 
@@ -253,7 +222,7 @@ def _make_folder(out: Path) -> Path:
 
 def _check_saved_config(out: Path, config: ExperimentConfig) -> None:
     """Refuse a folder holding another config, or one that is not a results folder."""
-    saved = out / "config.yaml"
+    saved = ResultsPaths(out).config
     if saved.exists():
         differences = run_differences(_saved_config(saved), config.to_dict())
         if differences:
@@ -261,7 +230,7 @@ def _check_saved_config(out: Path, config: ExperimentConfig) -> None:
                 f"{out} holds a run with a different config ({'; '.join(differences)}); "
                 "rerun with the same options to resume it, or choose another --out"
             )
-    elif (out / "cells").exists():
+    elif ResultsPaths(out).cells.exists():
         raise ValueError(f"{out} has a cells/ folder but no config.yaml: not a results "
                          "folder of this program; choose another --out")
 
@@ -285,7 +254,7 @@ def _reusable(items: list[WorkItem], audits: list[SeedAudit], out: Path,
     folder it gives checked first (ValueError naming it, a damaged file included)."""
     checked = []
     for folder in map(Path, folders):
-        saved = folder / "config.yaml"
+        saved = ResultsPaths(folder).config
         if not saved.is_file():
             raise ValueError(f"reuse folder {folder} has no config.yaml: not a results "
                              "folder of this program")
@@ -304,10 +273,10 @@ def _reusable(items: list[WorkItem], audits: list[SeedAudit], out: Path,
             continue
         relative = item.directory.relative_to(out)
         for folder in checked:
-            source = folder / relative
-            if not (source / "test_scores.json").exists():
+            donor = dataclasses.replace(item, directory=folder / relative)
+            source = donor.files.path
+            if not donor.files.test_scores.exists():
                 continue
-            donor = dataclasses.replace(item, directory=source)
             finished_row(donor)  # corrupt or another cell/seed: ValueError
             damages = check_manifest(source)
             if damages is None:
@@ -315,7 +284,7 @@ def _reusable(items: list[WorkItem], audits: list[SeedAudit], out: Path,
             if damages:
                 raise ValueError(f"reuse folder {folder}: {relative} is damaged "
                                  f"({'; '.join(map(str, damages))}); it cannot be reused")
-            scores = read_json(source / "test_scores.json", what="test scores")
+            scores = read_json(donor.files.test_scores, what="test scores")
             seeds = {k: scores.get(k) for k in ("objects_seed", "planner_seed")}
             if seeds != {"objects_seed": item.objects_seed, "planner_seed": item.planner_seed}:
                 raise ValueError(f"{source} was drawn with other seeds ({seeds}) than this "
@@ -349,7 +318,7 @@ def _copy_seed_folder(source: Path, target: Path) -> None:
 def _write_versions(out: Path) -> None:
     """versions.json of the first session; later sessions with other versions are
     appended under "resumed_with"."""
-    path, current = out / "versions.json", software_versions()
+    path, current = ResultsPaths(out).versions, software_versions()
     if not path.exists():
         write_json_atomic(path, current)
         return
@@ -358,117 +327,3 @@ def _write_versions(out: Path) -> None:
     if first != current and current not in recorded.get("resumed_with", []):
         recorded.setdefault("resumed_with", []).append(current)
         write_json_atomic(path, recorded)
-
-
-def _progress(item: WorkItem, planner: Planner, store: CheckpointStore, quiet: bool):
-    """A tqdm bar over the iterations (starting at the resumed one) and its callback."""
-    from tqdm import tqdm
-
-    bar = tqdm(total=planner.n_iterations, initial=len(store.rows), disable=quiet,
-               desc=f"{item.cell} seed {item.seed}", unit="it", file=sys.stderr,
-               dynamic_ncols=True)
-
-    def callback(row: IterationRow) -> None:
-        bar.update(1)
-        bar.set_postfix(best=f"{row.best_so_far:.3f}", reward=f"{row.best_reward:.3f}",
-                        f1=f"{row.f1:.2f}", silhouette=f"{row.silhouette:.3f}")
-
-    if store.rows:
-        bar.set_postfix(best=f"{store.rows[-1].best_so_far:.3f}")
-    return bar, callback
-
-
-def _run_item(item: WorkItem, *, config: ExperimentConfig, planner: Planner, backend: str,
-              workers: int, quiet: bool, on_iteration=None) -> dict[str, Any]:
-    """Search one cell and seed, then score its best plan on the test set.
-    on_iteration(row): called after each iteration's checkpoint (by the Ray executor)."""
-    from cc_drake.experiment.objective import PlanObjective
-    from cc_drake.experiment.protocol import SearchProblem
-    from cc_drake.rollout import RolloutEngine
-    from cc_drake.scenarios import sample_object_sets
-
-    item.directory.mkdir(parents=True, exist_ok=True)
-    for stale in item.directory.glob(".*.tmp"):  # left by a run killed mid-write
-        stale.unlink()
-    scenario = _seeded_scenario(item, config)
-    write_text_atomic(item.directory / "scenario.yaml", _scenario_yaml(scenario))
-    sets = sample_object_sets(scenario)
-    store = CheckpointStore(item.directory, identity=item.identity(planner.name))
-    if store.load() is not None:
-        store.write_csv()  # in case a kill fell between the checkpoint and the CSV
-    scorer = config.make_scorer()
-    start = time.perf_counter()
-    with RolloutEngine(sets.fit.factors + sets.eval.factors, backend=backend,
-                       workers=workers, config=config.scene) as engine:
-        build_seconds = time.perf_counter() - start
-        objective = PlanObjective(engine=engine, scorer=scorer, fit_labels=sets.fit.labels,
-                                  eval_labels=sets.eval.labels)
-        problem = SearchProblem(objective=objective, engine=engine, scorer=scorer,
-                                fit=sets.fit, eval=sets.eval, seed=item.planner_seed,
-                                cell=item.cell)
-        bar, progress = _progress(item, planner, store, quiet)
-
-        def callback(row: IterationRow) -> None:
-            progress(row)
-            if on_iteration is not None:
-                on_iteration(row)
-
-        with bar:
-            outcome = planner.search(problem, checkpoint=store, callback=callback)
-        best_plan = np.asarray(outcome.best_plan, dtype=float)
-        write_npy_atomic(item.directory / "best_plan.npy", best_plan)
-        test_start = time.perf_counter()
-        fit_rollout = engine.run(best_plan)[0].subset(objective.fit_indices)
-    timing = {"build_seconds": build_seconds, "search_seconds": sum(r.seconds for r in store.rows),
-              "sim_seconds": objective.sim_seconds, "score_seconds": objective.score_seconds}
-    return _test(item, config=config, planner=planner, sets=sets, scorer=scorer,
-                 best_plan=best_plan, fit_rollout=fit_rollout, outcome=outcome,
-                 timing=timing, test_start=test_start, engine_options=(backend, workers))
-
-
-def _test(item: WorkItem, *, config, planner, sets, scorer, best_plan, fit_rollout, outcome,
-          timing, test_start, engine_options) -> dict[str, Any]:
-    """Score the best plan on the test set; write the seed's files; the results row."""
-    from cc_drake.rollout import RolloutEngine
-
-    backend, workers = engine_options
-    with RolloutEngine(sets.test.factors, backend=backend, workers=workers,
-                       config=config.scene) as engine:
-        test_rollout = engine.run(best_plan)[0]
-    score = scorer.score(fit_rollout.trajectories, sets.fit.labels,
-                         test_rollout.trajectories, sets.test.labels)
-    timing["test_seconds"] = time.perf_counter() - test_start
-    write_npy_atomic(item.directory / "test_trajectories.npy", test_rollout.trajectories)
-    write_npy_atomic(item.directory / "test_labels.npy", np.asarray(sets.test.labels))
-    write_npy_atomic(item.directory / "test_factors.npy", sets.test.values())
-    seconds = timing["build_seconds"] + timing["search_seconds"] + timing["test_seconds"]
-    scores = {
-        "rq": config.rq, "cell": item.cell, "factor": cell_metadata(item.cell)["factor"],
-        "planner": planner.name, "seed": item.seed, "f1": score.f1, "silhouette": score.silhouette, "reward": score.reward,
-        "degenerate": score.degenerate,
-        "n_failed": fit_rollout.num_failed + test_rollout.num_failed,
-        "best_search_reward": outcome.best_reward, "best_search_info": outcome.best_info,
-        "best_iteration": outcome.best_iteration, "seconds": seconds, "timing": timing,
-        "objects_seed": item.objects_seed, "planner_seed": item.planner_seed,
-        "test_failures": [f for f in test_rollout.failures if f is not None],
-    }
-    write_json_atomic(item.directory / "test_scores.json", scores)
-    write_manifest(item.directory)
-    return results_row(scores)
-
-
-def _seeded_scenario(item: WorkItem, config: ExperimentConfig):
-    """The cell's scenario with this seed's objects seed and counts, so that
-    ``sample_object_sets(load_scenario("scenario.yaml"))`` redraws exactly its objects."""
-    from cc_drake.scenarios import ObjectCounts
-
-    counts = ObjectCounts(fit=list(config.objects.fit), eval=list(config.objects.eval),
-                          test=list(config.objects.test))
-    return dataclasses.replace(item.scenario, seed=item.objects_seed, objects=counts)
-
-
-def _scenario_yaml(scenario) -> str:
-    from cc_drake.scenarios import scenario_to_yaml
-
-    return scenario_to_yaml(scenario)
-

@@ -6,7 +6,7 @@ manifest is written), "redo" (damaged: :func:`clear_damaged` makes it unfinished
 keeping an intact, complete ``checkpoint.json`` so that only the test is rerun) or
 "todo" (unfinished: resumed from its checkpoint). :func:`finished_row` reads a finished
 seed's results row from ``test_scores.json``. ``item`` is the runner's
-:class:`~cc_drake.experiment.runner.WorkItem` (its ``directory``, ``cell``, ``seed``, ...).
+:class:`~cc_drake.experiment.seed_job.WorkItem` (its ``directory``, ``cell``, ``seed``, ...).
 """
 
 from __future__ import annotations
@@ -20,6 +20,7 @@ import numpy as np
 from cc_drake.experiment.checkpoint import CheckpointStore
 from cc_drake.experiment.config import ExperimentConfig
 from cc_drake.experiment.files import read_json
+from cc_drake.experiment.layout import SeedPaths
 from cc_drake.experiment.manifest import MANIFEST_NAME, Damage, check_manifest, remove_manifest
 from cc_drake.experiment.protocol import Planner
 
@@ -41,9 +42,9 @@ class SeedAudit:
     keep_checkpoint: bool = False
 
 
-RECOMPUTABLE = ("scenario.yaml", "iterations.csv", "best_plan.npy", "test_trajectories.npy",
-                "test_labels.npy", "test_factors.npy", "test_scores.json", "policy.zip",
-                "ppo_summary.json", MANIFEST_NAME)
+RECOMPUTABLE = (SeedPaths.SCENARIO, SeedPaths.ITERATIONS, SeedPaths.BEST_PLAN,
+                SeedPaths.TEST_TRAJECTORIES, SeedPaths.TEST_LABELS, SeedPaths.TEST_FACTORS,
+                SeedPaths.TEST_SCORES, "policy.zip", "ppo_summary.json", MANIFEST_NAME)
 """The files of a finished seed that a resume from its finished checkpoint rewrites."""
 
 
@@ -55,7 +56,7 @@ def audit_seed(item, planner: Planner, config: ExperimentConfig) -> SeedAudit:
         finished_row(item)
         return SeedAudit("finished")
     if damages is None:
-        if not (item.directory / "test_scores.json").exists():
+        if not item.files.test_scores.exists():
             check_unfinished(item, planner)
             return SeedAudit("todo")
         damages = legacy_problems(item, config, planner)
@@ -70,7 +71,7 @@ def clear_damaged(item, audit: SeedAudit) -> None:
     """Make a damaged seed unfinished: manifest and test scores first, then what the
     resume rewrites (everything, without a usable checkpoint)."""
     remove_manifest(item.directory)
-    (item.directory / "test_scores.json").unlink(missing_ok=True)
+    item.files.test_scores.unlink(missing_ok=True)
     if not audit.keep_checkpoint:
         shutil.rmtree(item.directory)
         return
@@ -88,13 +89,13 @@ def checkpoint_problems(item, planner: Planner | None, *,
     try:
         state = store.load()
         if state is None:
-            return [Damage("checkpoint.json", "missing")]
+            return [Damage(SeedPaths.CHECKPOINT, "missing")]
         planner.check_state(state, seed=item.planner_seed)
     except ValueError as error:
-        return [Damage("checkpoint.json", str(error))]
+        return [Damage(SeedPaths.CHECKPOINT, str(error))]
     if complete and len(store.rows) != planner.n_iterations:
-        return [Damage("checkpoint.json", f"{len(store.rows)} iterations of "
-                                          f"{planner.n_iterations}")]
+        return [Damage(SeedPaths.CHECKPOINT, f"{len(store.rows)} iterations of "
+                                             f"{planner.n_iterations}")]
     return []
 
 
@@ -106,12 +107,12 @@ def legacy_problems(item, config: ExperimentConfig,
     try:
         finished_row(item)
     except ValueError as error:
-        problems.append(Damage("test_scores.json", str(error)))
+        problems.append(Damage(SeedPaths.TEST_SCORES, str(error)))
     n_test = sum(config.objects.test)
-    shapes = {"best_plan.npy": lambda a: a.shape == (6, 9),
-              "test_trajectories.npy": lambda a: a.ndim == 3 and len(a) == n_test,
-              "test_labels.npy": lambda a: a.shape == (n_test,),
-              "test_factors.npy": lambda a: a.ndim == 2 and len(a) == n_test}
+    shapes = {SeedPaths.BEST_PLAN: lambda a: a.shape == (6, 9),
+              SeedPaths.TEST_TRAJECTORIES: lambda a: a.ndim == 3 and len(a) == n_test,
+              SeedPaths.TEST_LABELS: lambda a: a.shape == (n_test,),
+              SeedPaths.TEST_FACTORS: lambda a: a.ndim == 2 and len(a) == n_test}
     for name, fits in shapes.items():
         try:
             array = np.load(item.directory / name, allow_pickle=False)
@@ -124,16 +125,15 @@ def legacy_problems(item, config: ExperimentConfig,
         if not fits(array):
             problems.append(Damage(name, f"shape {array.shape} does not fit the run"))
     problems += checkpoint_problems(item, planner, complete=True)
-    csv_path = item.directory / "iterations.csv"
     if planner is not None and not problems:
         try:
-            lines = csv_path.read_text(encoding="utf-8").splitlines()
+            lines = item.files.iterations.read_text(encoding="utf-8").splitlines()
         except (OSError, UnicodeDecodeError) as error:
             lines = None
-            problems.append(Damage("iterations.csv", f"unreadable ({error})"))
+            problems.append(Damage(SeedPaths.ITERATIONS, f"unreadable ({error})"))
         if lines is not None and len(lines) != planner.n_iterations + 1:
-            problems.append(Damage("iterations.csv", f"{len(lines) - 1} rows of "
-                                                     f"{planner.n_iterations}"))
+            problems.append(Damage(SeedPaths.ITERATIONS, f"{len(lines) - 1} rows of "
+                                                         f"{planner.n_iterations}"))
     return problems
 
 
@@ -150,7 +150,7 @@ def check_unfinished(item, planner: Planner) -> None:
 
 def finished_row(item) -> dict[str, Any] | None:
     """The results row of a finished seed (from test_scores.json), or None."""
-    path = item.directory / "test_scores.json"
+    path = item.files.test_scores
     if not path.exists():
         return None
     scores = read_json(path, what="test scores")

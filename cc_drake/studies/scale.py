@@ -62,9 +62,9 @@ def side_by_side(*, variations: int = 8, plans: int = 4, rounds: int = 3, seed: 
 def _run_items(address: str, out: Path, *, seeds: int, iterations: int, plans: int,
                objects: int) -> float:
     """Wall time (s) of the executor running ``seeds`` items of rq1/mass (plots apart)."""
-    from cc_drake.experiment import make_planner, resolve_config
+    from cc_drake.experiment import make_planner, resolve_config, run_seed
     from cc_drake.experiment.executor import RayExecutor
-    from cc_drake.experiment.runner import _run_item, work_items
+    from cc_drake.experiment.runner import work_items
 
     config = resolve_config(rq="rq1", factor="mass", n_iterations=iterations, n_plans=plans,
                             objects=objects, seeds=seeds)
@@ -72,8 +72,8 @@ def _run_items(address: str, out: Path, *, seeds: int, iterations: int, plans: i
     items = work_items(config, out)
 
     def run_item(item, **options):
-        return _run_item(item, config=config, planner=planner, backend="threads", workers=1,
-                         **options)
+        return run_seed(item, config=config, planner=planner, backend="threads", workers=1,
+                        **options)
 
     start = time.perf_counter()
     with RayExecutor(address=address, quiet=True) as executor:

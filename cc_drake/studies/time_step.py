@@ -184,22 +184,21 @@ def run_transfer_check(result_dir, *, steps=(0.001, 0.0005), seeds=None,
             anything is simulated).
     """
     import json
-    from pathlib import Path
 
     from cc_drake.experiment.config import load_config
-    from cc_drake.experiment.results import finished_seed_dirs
+    from cc_drake.experiment.layout import ResultsPaths
+    from cc_drake.experiment.results import finished_seeds
     from cc_drake.rollout import RolloutEngine
     from cc_drake.scenarios import read_scenario, sample_object_sets
     from cc_drake.scoring import Scorer
 
-    seed_dirs = finished_seed_dirs(result_dir, seeds=seeds)
-    scene = load_config(Path(result_dir) / "config.yaml").scene  # the run's own scene
+    finished = finished_seeds(result_dir, seeds=seeds)
+    scene = load_config(ResultsPaths(result_dir).config).scene  # the run's own scene
     rows = []
-    for seed_dir in seed_dirs:
-        scenario = read_scenario(seed_dir / "scenario.yaml")
-        sets = sample_object_sets(scenario)
-        plan = np.load(seed_dir / "best_plan.npy")
-        recorded = json.loads((seed_dir / "test_scores.json").read_text())
+    for seed in finished:
+        sets = sample_object_sets(read_scenario(seed.scenario))
+        plan = np.load(seed.best_plan)
+        recorded = json.loads(seed.test_scores.read_text())
         objects = list(sets.fit.factors) + list(sets.test.factors)
         n_fit = len(sets.fit.factors)
         for step in steps:
@@ -209,7 +208,7 @@ def run_transfer_check(result_dir, *, steps=(0.001, 0.0005), seeds=None,
                 (result,) = engine.run(plan)
             score = Scorer().score(result.trajectories[:n_fit], sets.fit.labels,
                                    result.trajectories[n_fit:], sets.test.labels)
-            rows.append({"cell": seed_dir.parent.name, "seed": seed_dir.name,
+            rows.append({"cell": seed.cell_folder, "seed": seed.path.name,
                          "step_ms": step * 1e3, "f1": score.f1, "silhouette": score.silhouette,
                          "recorded_f1": recorded["f1"],
                          "recorded_silhouette": recorded["silhouette"]})

@@ -20,7 +20,6 @@ the median turn of each group of the main factor. A results copy under ``docs/re
 from __future__ import annotations
 
 import json
-from pathlib import Path
 
 import numpy as np
 
@@ -51,20 +50,20 @@ def run_turning_check(result_dir, *, cells=None) -> list[dict]:
         clusters by two factors).
     """
     from cc_drake.experiment.config import load_config
-    from cc_drake.experiment.results import finished_seed_dirs
+    from cc_drake.experiment.layout import ResultsPaths
+    from cc_drake.experiment.results import finished_seeds
     from cc_drake.scenarios import read_scenario, sample_object_sets
     from cc_drake.scene.variation import Variation
 
-    result_dir = Path(result_dir)
-    seed_dirs = finished_seed_dirs(result_dir, cells=cells)
-    scene = load_config(result_dir / "config.yaml").scene
+    seeds = finished_seeds(result_dir, cells=cells)
+    scene = load_config(ResultsPaths(result_dir).config).scene
     rows = []
-    for seed_dir in seed_dirs:
-        scores = json.loads((seed_dir / "test_scores.json").read_text())
-        scenario = read_scenario(seed_dir / "scenario.yaml")
+    for seed in seeds:
+        scores = json.loads(seed.test_scores.read_text())
+        scenario = read_scenario(seed.scenario)
         main, clustered = clustered_factor(scenario, scores["factor"])
         test = sample_object_sets(scenario).test
-        plan = np.load(seed_dir / "best_plan.npy")
+        plan = np.load(seed.best_plan)
         displacement, turn = [], []
         for factors in test.factors:
             cube = Variation(factors, scene).run(plan).cube_states
@@ -76,7 +75,7 @@ def run_turning_check(result_dir, *, cells=None) -> list[dict]:
         labels = np.asarray(test.labels)
         varied = [name for i, name in enumerate(FACTOR_NAMES) if np.ptp(values[:, i]) > 0]
         rows.append({
-            "cell": seed_dir.parent.name, "seed": seed_dir.name, "factor": clustered,
+            "cell": seed.cell_folder, "seed": seed.path.name, "factor": clustered,
             "f1": scores["f1"], "displacement_m": float(np.median(displacement)),
             "r_displacement": {name: _pearson(displacement, values[:, FACTOR_NAMES.index(name)])
                                for name in varied},

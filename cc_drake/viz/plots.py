@@ -93,14 +93,14 @@ def _TestData(runs: list[SeedRun]):
     """``[(run, trajectories (N, 198, 3), labels (N,)), ...]`` for runs that have them."""
     data = []
     for run in runs:
-        if run.has("test_trajectories.npy") and run.has("test_labels.npy"):
+        if run.files.test_trajectories.is_file() and run.files.test_labels.is_file():
             data.append((run, run.test_trajectories(), run.test_labels()))
     return data
 
 
 def _PanelTitle(run: SeedRun, trajectories: np.ndarray) -> str:
     failed = int(np.sum(~np.all(np.isfinite(trajectories), axis=(1, 2))))
-    scores = score_summary(run.test_scores()) if run.has("test_scores.json") else ""
+    scores = score_summary(run.test_scores()) if run.files.test_scores.is_file() else ""
     parts = [f"seed {run.seed}"] + ([scores] if scores else [])
     parts += [f"{failed} failed"] if failed else []
     return ", ".join(parts)
@@ -153,7 +153,7 @@ def plot_displacement(runs: list[SeedRun], stem: Path, *, scenario=None) -> list
 
 def plot_search_curve(runs: list[SeedRun], stem: Path) -> list[Path]:
     """Best and mean reward per iteration and the best so far, one colour per seed."""
-    curves = [(run, run.iterations()) for run in runs if run.has("iterations.csv")]
+    curves = [(run, run.iterations()) for run in runs if run.files.iterations.is_file()]
     curves = [(run, columns) for run, columns in curves if "iteration" in columns]
     if not curves:
         return []
@@ -213,7 +213,7 @@ def write_result_plots(result_dir: str | os.PathLike) -> list[Path]:
     written: list[Path] = []
     for cell, runs in runs_by_cell(find_runs(result_dir)).items():
         out_dir = result_dir / "plots" / cell
-        with_scenario = [run for run in runs if run.has("scenario.yaml")]
+        with_scenario = [run for run in runs if run.files.scenario.is_file()]
         scenario = with_scenario[0].scenario() if with_scenario else None
         written += plot_xy_paths(runs, out_dir / "xy_paths", scenario=scenario)
         written += plot_displacement(runs, out_dir / "displacement", scenario=scenario)
@@ -312,7 +312,7 @@ def search_curve(run: SeedRun, config: Mapping[str, Any], *, label: str,
 
     config: the run's folder's ``config.yaml`` mapping (planner, budget, objects).
     """
-    if not run.has("iterations.csv"):
+    if not run.files.iterations.is_file():
         return None
     columns = run.iterations()
     if not isinstance(columns.get("iteration"), np.ndarray) or not len(columns["iteration"]):
@@ -327,7 +327,7 @@ def search_curve(run: SeedRun, config: Mapping[str, Any], *, label: str,
         episodes=episodes_so_far(config, columns["iteration"]),
         reward=np.asarray(columns["best_reward"], dtype=float),
         best_so_far=np.asarray(columns["best_so_far"], dtype=float),
-        finished=run.has("test_scores.json"), colour=colour,
+        finished=run.files.test_scores.is_file(), colour=colour,
     )
 
 

@@ -86,10 +86,10 @@ def _Candidates(run: SeedRun, labels: np.ndarray, indices: np.ndarray) -> list:
     """``[(source text, objects at indices), ...]``: where the test objects may come from."""
     from cc_drake.scenarios import sample_object_sets
 
-    if run.has("test_factors.npy"):
-        values = np.load(run.path / "test_factors.npy")
+    if run.files.test_factors.is_file():
+        values = run.test_factors()
         factors = tuple(Factors(**dict(zip(FACTOR_NAMES, values[i], strict=True))) for i in indices)
-        return [("test_factors.npy", factors)]
+        return [(run.files.TEST_FACTORS, factors)]
     scenario = run.scenario()
     counts = (int(np.sum(labels == 0)), int(np.sum(labels == 1)))
     candidates = []
@@ -130,7 +130,7 @@ def choose_objects(run: SeedRun, objects_per_group: int, plan: np.ndarray, scene
     if np.sum(labels == 0) == 0 or np.sum(labels == 1) == 0:
         raise ValueError(f"{run.path}: test_labels.npy does not hold both groups")
     indices = _FirstOfEachGroup(labels, objects_per_group)
-    recorded = run.test_trajectories()[indices] if run.has("test_trajectories.npy") else None
+    recorded = run.test_trajectories()[indices] if run.files.test_trajectories.is_file() else None
     rollouts = []
     for source, factors in _Candidates(run, labels, indices):
         rollout = simulate(plan, list(factors), config=scene_config)
@@ -337,7 +337,7 @@ def _Legend(run: SeedRun, scenario, objects: ReplayObjects, rollout, slow_motion
         )
         for label in (0, 1)
     ]
-    scores = score_summary(run.test_scores()) if run.has("test_scores.json") else ""
+    scores = score_summary(run.test_scores()) if run.files.test_scores.is_file() else ""
     title = f"cc-drake replay: {scenario.name}, cell {run.cell}, seed {run.seed}"
     subtitle = (
         f"The best plan{f' (test {scores})' if scores else ''} on {len(objects.labels)} "

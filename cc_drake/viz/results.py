@@ -49,39 +49,47 @@ class SeedRun:
     seed: int
     path: Path
 
-    def has(self, name: str) -> bool:
-        return (self.path / name).is_file()
+    @property
+    def files(self):
+        """The seed folder's :class:`~cc_drake.experiment.layout.SeedPaths`
+        (``run.files.test_scores.is_file()``: finished)."""
+        from cc_drake.experiment.layout import SeedPaths  # the package's import is heavy
 
-    def _Require(self, name: str) -> Path:
-        path = self.path / name
+        return SeedPaths(self.path)
+
+    def _Require(self, path: Path) -> Path:
         if not path.is_file():
-            raise FileNotFoundError(f"{self.path}: no {name}")
+            raise FileNotFoundError(f"{self.path}: no {path.name}")
         return path
 
     def scenario(self):
         """The cell's scenario (``scenario.yaml``)."""
         from cc_drake.scenarios import read_scenario
 
-        return read_scenario(self._Require("scenario.yaml"))
+        return read_scenario(self._Require(self.files.scenario))
 
     def best_plan(self) -> np.ndarray:
         """(6, 9) the best plan, actions in [-1, 1]."""
-        return np.load(self._Require("best_plan.npy"))
+        return np.load(self._Require(self.files.best_plan))
 
     def test_trajectories(self) -> np.ndarray:
         """(N, 198, 3) test cube positions in metres (all NaN for a failed episode)."""
-        return np.load(self._Require("test_trajectories.npy"))
+        return np.load(self._Require(self.files.test_trajectories))
 
     def test_labels(self) -> np.ndarray:
         """(N,) int true group of each test object."""
-        return np.load(self._Require("test_labels.npy")).astype(int)
+        return np.load(self._Require(self.files.test_labels)).astype(int)
+
+    def test_factors(self) -> np.ndarray:
+        """(N, 5) the test objects' factors, FACTOR_NAMES order."""
+        return np.load(self._Require(self.files.test_factors))
 
     def test_scores(self) -> dict:
-        return json.loads(self._Require("test_scores.json").read_text(encoding="utf-8"))
+        return json.loads(self._Require(self.files.test_scores).read_text(encoding="utf-8"))
 
     def iterations(self) -> dict[str, np.ndarray | list[str]]:
         """``iterations.csv`` by column (see :func:`read_csv_columns`)."""
-        return read_csv_columns(self._Require("iterations.csv"))
+        return read_csv_columns(self._Require(self.files.iterations))
 
 
 def read_csv_columns(path: str | os.PathLike) -> dict[str, np.ndarray | list[str]]:
@@ -112,7 +120,9 @@ def find_runs(result_dir: str | os.PathLike) -> list[SeedRun]:
     Raises:
         FileNotFoundError: ``result_dir`` has no ``cells`` folder or no seed folder.
     """
-    cells_dir = Path(result_dir) / "cells"
+    from cc_drake.experiment.layout import ResultsPaths
+
+    cells_dir = ResultsPaths(result_dir).cells
     if not cells_dir.is_dir():
         raise FileNotFoundError(
             f"{result_dir}: not a results folder (no 'cells' folder; run "
@@ -243,7 +253,9 @@ class ResultsFolder:
 def _read_config(path: Path) -> dict[str, Any]:
     import yaml
 
-    config_path = path / "config.yaml"
+    from cc_drake.experiment.layout import ResultsPaths
+
+    config_path = ResultsPaths(path).config
     if not config_path.is_file():
         raise ValueError(
             f"{path}: not a results folder of 'cc-drake experiment' (no config.yaml)"
@@ -260,15 +272,16 @@ def _read_config(path: Path) -> dict[str, Any]:
 def _read_rows(path: Path) -> tuple[list[Any], Path]:
     """The raw rows and the file(s) they came from (results.json, else the cells)."""
     from cc_drake.experiment.files import read_json
+    from cc_drake.experiment.layout import ResultsPaths, SeedPaths
 
-    results = path / "results.json"
-    if results.is_file():
-        rows = read_json(results, what="results")
+    folder = ResultsPaths(path)
+    if folder.results_json.is_file():
+        rows = read_json(folder.results_json, what="results")
         if not isinstance(rows, list):
-            raise ValueError(f"{results} is corrupt: not a list of rows")
-        return rows, results
-    files = sorted((path / "cells").glob("**/seed_*/test_scores.json"))
-    return [read_json(file, what="test scores") for file in files], path / "cells"
+            raise ValueError(f"{folder.results_json} is corrupt: not a list of rows")
+        return rows, folder.results_json
+    files = sorted(folder.cells.glob(f"**/seed_*/{SeedPaths.TEST_SCORES}"))
+    return [read_json(file, what="test scores") for file in files], folder.cells
 
 
 def read_results_folder(path: str | os.PathLike) -> ResultsFolder:

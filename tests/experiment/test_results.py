@@ -2,7 +2,7 @@
 
 import pytest
 
-from cc_drake.experiment.results import finished_seed_dirs
+from cc_drake.experiment.results import finished_seeds
 
 
 def _seed(root, cell, seed, *, finished=True):
@@ -27,29 +27,28 @@ def results(tmp_path):
 
 
 def test_finished_seeds_are_sorted_by_cell_then_seed_number(results):
-    found = [(d.parent.name, d.name) for d in finished_seed_dirs(results)]
-    assert found == [("rq1_gravity", "seed_1"), ("rq1_mass", "seed_0"),
-                     ("rq1_mass", "seed_2"), ("rq1_mass", "seed_10")]
+    found = [(d.cell_folder, d.number) for d in finished_seeds(results)]
+    assert found == [("rq1_gravity", 1), ("rq1_mass", 0), ("rq1_mass", 2), ("rq1_mass", 10)]
 
 
 def test_cells_and_seeds_select(results):
-    assert [d.name for d in finished_seed_dirs(results, cells=["rq1_mass"], seeds=[2, 10])] \
-        == ["seed_2", "seed_10"]
+    assert [d.number for d in finished_seeds(results, cells=["rq1_mass"], seeds=[2, 10])] \
+        == [2, 10]
 
 
 def test_an_unfinished_or_unknown_cell_is_named(results):
     with pytest.raises(ValueError, match=r"cells \['rq1_size'\]: not finished .*rq1_gravity"):
-        finished_seed_dirs(results, cells=["rq1_size", "rq1_mass"])
+        finished_seeds(results, cells=["rq1_size", "rq1_mass"])
 
 
 def test_no_seed_left_is_an_error(results):
     with pytest.raises(ValueError, match=r"no finished cell .*seeds \[7\]"):
-        finished_seed_dirs(results, seeds=[7])
+        finished_seeds(results, seeds=[7])
 
 
 def test_a_folder_without_config_or_cells_is_refused(tmp_path):
     with pytest.raises(ValueError, match="is not a results folder"):
-        finished_seed_dirs(tmp_path)
+        finished_seeds(tmp_path)
     (tmp_path / "config.yaml").write_text("rq: rq1\n")
     with pytest.raises(ValueError, match="is not a results folder"):
-        finished_seed_dirs(tmp_path)
+        finished_seeds(tmp_path)

@@ -10,7 +10,7 @@ import pytest
 
 from cc_drake.experiment.protocol import IterationRow
 from cc_drake.experiment.results import SUMMARY_COLUMNS
-from cc_drake.experiment.runner import _progress
+from cc_drake.experiment.seed_job import iteration_bar
 from cc_drake.viz.results import read_results_folder
 
 DOCS = Path(__file__).resolve().parents[2] / "docs" / "results"
@@ -45,7 +45,7 @@ def test_the_iteration_bar_shows_reward_f1_and_silhouette(capsys):
     item = SimpleNamespace(cell="rq1/mass", seed=0)
     planner = SimpleNamespace(n_iterations=2)
     store = SimpleNamespace(rows=[])
-    bar, callback = _progress(item, planner, store, quiet=False)
+    bar, callback = iteration_bar(item, planner, store, quiet=False)
     with bar:
         callback(IterationRow(iteration=0, best_reward=1.05, mean_reward=1.0,
                               elite_rewards=(1.05,), f1=1.0, silhouette=0.5, best_so_far=1.05,

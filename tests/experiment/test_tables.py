@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 import yaml
 
+from cc_drake.experiment.layout import cell_folder_name
 from cc_drake.experiment.paper import (
     PAPER_TEXT_SUMMARIES,
     cell_metadata,
@@ -24,7 +25,6 @@ from cc_drake.experiment.results import (
     RESULT_COLUMNS,
     SCORES,
     SUMMARY_COLUMNS,
-    cell_folder_name,
     render_table,
     summarize,
     write_results,
