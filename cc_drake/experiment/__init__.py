@@ -2,7 +2,8 @@
 
 - :class:`ExperimentConfig` (typed YAML), :func:`profile_config`, :func:`resolve_config`,
   :func:`load_config`: what to run.
-- :func:`run_experiment`: cells x seeds -> search -> test scores -> the results folder.
+- :func:`run_experiment`: cells x seeds -> search -> test scores -> the results folder;
+  :func:`run_seed` one of them (:class:`WorkItem`).
 - :class:`PlanObjective`: plans -> rollouts on fit + eval objects -> rewards.
 - :func:`make_planner`: the planner of a config (:mod:`cc_drake.planners`: the planners
   and the :class:`~cc_drake.planners.protocol.Planner` interface the runner drives them
@@ -23,7 +24,8 @@ from cc_drake.experiment.config import (
 )
 from cc_drake.experiment.objective import PlanObjective
 from cc_drake.experiment.planner_choice import make_planner
-from cc_drake.experiment.runner import ExperimentReport, WorkItem, run_experiment
+from cc_drake.experiment.runner import ExperimentReport, run_experiment
+from cc_drake.experiment.seed_job import WorkItem, run_seed
 
 __all__ = [
     "PLANNERS",
@@ -39,4 +41,5 @@ __all__ = [
     "profile_config",
     "resolve_config",
     "run_experiment",
+    "run_seed",
 ]

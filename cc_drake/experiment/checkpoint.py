@@ -21,6 +21,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+from cc_drake.experiment.layout import SeedPaths
 from cc_drake.files import (
     read_json,
     write_bytes_atomic,
@@ -44,8 +45,8 @@ class CheckpointStore:
 
     def __init__(self, directory: Path, *, identity: Mapping[str, Any]):
         self.directory = Path(directory)
-        self.path = self.directory / "checkpoint.json"
-        self.csv_path = self.directory / "iterations.csv"
+        self.path = SeedPaths(directory).checkpoint
+        self.csv_path = SeedPaths(directory).iterations
         self.identity = dict(identity)
         self.rows: list[IterationRow] = []
         self._state: dict[str, Any] | None = None

@@ -1,20 +1,10 @@
-"""The results folder (docs/design.md#interfaces): versions, per-seed rows, the summary and ``table.md``.
+"""The results folder's contents: versions, per-seed rows, the summary and ``table.md``.
 
-::
-
-    DIR/config.yaml                 the resolved ExperimentConfig (plain YAML)
-    DIR/versions.json               cc_drake, drake, numpy, torch, python, git sha
-    DIR/cells/<cell>/seed_<k>/      scenario.yaml, checkpoint.json, iterations.csv,
-                                    best_plan.npy, test_scores.json,
-                                    test_trajectories.npy, test_labels.npy
-    DIR/results.json, results.csv   one row per cell x seed (RESULT_COLUMNS)
-    DIR/summary.csv                 per cell: mean ± std over seeds, the paper's values,
-                                    seed counts, ranges (SUMMARY_COLUMNS)
-    DIR/table.md                    the paper's table layout, the paper's value beside ours
-
-Standard deviations are over seeds with ddof = 0 (0 for a single seed). Folders written
-before the rename of ``c, s, r`` to ``f1, silhouette, reward`` are read as well
-(:func:`normalise_row`). The tables themselves are :mod:`cc_drake.experiment.tables`.
+Its paths are :mod:`cc_drake.experiment.layout`'s; ``results.json`` and ``results.csv``
+hold one row per cell x seed (RESULT_COLUMNS), ``summary.csv`` per cell the mean ± std
+over seeds, the paper's values, seed counts and ranges (SUMMARY_COLUMNS). Standard deviations are over seeds with ddof = 0 (0 for a single seed). The scores are
+``f1``, ``silhouette`` and ``reward`` everywhere (rows, test_scores.json, the summary's
+``<score>_mean``/``<score>_std``). The tables themselves are :mod:`cc_drake.experiment.tables`.
 
 summary.csv's columns beyond the means: ``n_degenerate`` (seeds whose test clustering
 was degenerate, ``degenerate`` not null in test_scores.json) and ``n_failed_seeds``
@@ -35,6 +25,7 @@ from typing import Any
 
 import numpy as np
 
+from cc_drake.experiment.layout import ResultsPaths, SeedPaths
 from cc_drake.experiment.paper import (
     format_range_groups,
     paper_range,
@@ -51,13 +42,12 @@ from cc_drake.files import (
 )
 
 __all__ = [
-    "LEGACY_KEYS",
     "RESULT_COLUMNS",
+    "SCORES",
     "SUMMARY_COLUMNS",
     "attach_seed_details",
-    "cell_folder_name",
     "cell_scenarios",
-    "normalise_row",
+    "finished_seeds",
     "render_table",
     "software_versions",
     "summarize",
@@ -69,18 +59,13 @@ RESULT_COLUMNS: tuple[str, ...] = (
     "seconds", "degenerate", "n_failed",
 )
 SUMMARY_COLUMNS: tuple[str, ...] = (
-    "rq", "cell", "factor", "planner", "n_seeds", "f1_mean", "f1_std", "clust_mean",
-    "clust_std", "r_mean", "r_std", "paper_f1", "paper_clust", "n_degenerate",
-    "n_failed_seeds", "range", "paper_range", "range_matches_paper",
+    "rq", "cell", "factor", "planner", "n_seeds", "f1_mean", "f1_std", "silhouette_mean",
+    "silhouette_std", "reward_mean", "reward_std", "paper_f1", "paper_silhouette",
+    "n_degenerate", "n_failed_seeds", "range", "paper_range", "range_matches_paper",
 )
-LEGACY_KEYS: dict[str, str] = {"c": "f1", "s": "silhouette", "r": "reward"}
-"""Keys of folders written before the rename, and what they are now."""
-REQUIRED_KEYS: tuple[str, ...] = ("rq", "cell", "planner", "seed", "f1", "silhouette", "reward")
-
-
-def cell_folder_name(cell: str) -> str:
-    """The folder of a cell: its scenario name with "/" replaced by "_" (rq1_mass)."""
-    return cell.replace("/", "_")
+SCORES: tuple[str, ...] = ("f1", "silhouette", "reward")
+"""The test scores of a seed, by the names every file and message of a results folder uses."""
+REQUIRED_KEYS: tuple[str, ...] = ("rq", "cell", "planner", "seed", *SCORES)
 
 
 def software_versions() -> dict[str, Any]:
@@ -114,34 +99,14 @@ def software_versions() -> dict[str, Any]:
     return versions
 
 
-def normalise_row(row: Mapping[str, Any], *, source: str = "a results row") -> dict[str, Any]:
-    """A copy of a results row (or test_scores.json) with the legacy keys ``c, s, r``
-    renamed to ``f1, silhouette, reward`` (a new key present as well wins).
-
-    >>> normalise_row({"cell": "rq1/mass", "c": 1.0, "s": 0.9, "r": 1.09})
-    {'cell': 'rq1/mass', 'f1': 1.0, 'silhouette': 0.9, 'reward': 1.09}
-
-    Raises:
-        ValueError: not a mapping (the message names ``source``).
-    """
-    if not isinstance(row, Mapping):
-        raise ValueError(f"{source} is not a mapping: {row!r}")
-    return {LEGACY_KEYS.get(key, key): value for key, value in row.items()
-            if not (key in LEGACY_KEYS and LEGACY_KEYS[key] in row)}
-
-
-def _seed_folder(out: Path, cell: str, seed: int) -> Path:
-    return Path(out) / "cells" / cell_folder_name(cell) / f"seed_{seed}"
-
-
 def attach_seed_details(out: Path, rows: Iterable[Mapping[str, Any]]) -> list[dict[str, Any]]:
     """The rows with ``degenerate`` and ``n_failed`` taken from each seed's
     ``test_scores.json`` where the row lacks them (rows of older runners did); left out
     when that file lacks them too (unknown, shown as "?")."""
-    completed = []
+    completed, folder = [], ResultsPaths(out)
     for row in rows:
         row = dict(row)
-        path = _seed_folder(out, row["cell"], row["seed"]) / "test_scores.json"
+        path = folder.seed(row["cell"], row["seed"]).test_scores
         if ("degenerate" not in row or "n_failed" not in row) and path.is_file():
             scores = read_json(path, what="test scores")
             if isinstance(scores, Mapping):
@@ -152,28 +117,23 @@ def attach_seed_details(out: Path, rows: Iterable[Mapping[str, Any]]) -> list[di
     return completed
 
 
-def _seed_number(seed_dir: Path) -> int:
-    """k of a ``seed_<k>`` folder (-1 for another name), to sort seeds by number."""
-    suffix = seed_dir.name.removeprefix("seed_")
-    return int(suffix) if suffix.isdigit() else -1
-
-
 def cell_scenarios(out: Path, cells: Iterable[str]) -> dict[str, Any]:
     """Each cell's scenario, read from the ``scenario.yaml`` of its lowest seed that has
     one (the ranges are the same for every seed); cells without one are left out."""
     from cc_drake.scenarios import read_scenario
 
-    scenarios = {}
+    scenarios, folder = {}, ResultsPaths(out)
     for cell in dict.fromkeys(cells):
-        folder = Path(out) / "cells" / cell_folder_name(cell)
-        files = sorted(folder.glob("seed_*/scenario.yaml"), key=lambda p: _seed_number(p.parent))
+        seeds = sorted((SeedPaths(path) for path in folder.cell(cell).glob("seed_*")),
+                       key=lambda seed: seed.number)
+        files = [seed.scenario for seed in seeds if seed.scenario.is_file()]
         if files:
             scenarios[cell] = read_scenario(files[0])
     return scenarios
 
 
-def finished_seed_dirs(result_dir, *, cells: Iterable[str] | None = None,
-                       seeds: Iterable[int] | None = None) -> list[Path]:
+def finished_seeds(result_dir, *, cells: Iterable[str] | None = None,
+                   seeds: Iterable[int] | None = None) -> list[SeedPaths]:
     """The ``cells/<cell>/seed_<k>`` folders of a results folder (or its docs copy) whose
     search finished (``best_plan.npy`` and ``test_scores.json``), sorted by cell then seed.
 
@@ -185,24 +145,22 @@ def finished_seed_dirs(result_dir, *, cells: Iterable[str] | None = None,
         ValueError: ``result_dir`` has no ``config.yaml`` or ``cells/``, a named cell
             has no finished seed (the message lists those that do), or nothing is left.
     """
-    result_dir = Path(result_dir)
-    if not (result_dir / "config.yaml").is_file() or not (result_dir / "cells").is_dir():
+    folder = ResultsPaths(result_dir)
+    if not folder.config.is_file() or not folder.cells.is_dir():
         raise ValueError(f"{result_dir} is not a results folder of cc-drake experiment "
                          "(no config.yaml or cells/)")
 
-    found = sorted((d for d in result_dir.glob("cells/*/seed_*")
-                    if (d / "best_plan.npy").is_file() and (d / "test_scores.json").is_file()),
-                   key=lambda d: (d.parent.name, _seed_number(d)))
+    found = [seed for seed in folder.seed_folders() if seed.searched_and_tested()]
     if cells is not None:
         cells = set(cells)
-        unknown = sorted(cells - {d.parent.name for d in found})
+        unknown = sorted(cells - {seed.cell_folder for seed in found})
         if unknown:
             raise ValueError(f"cells {unknown}: not finished in {result_dir} (finished: "
-                             f"{sorted({d.parent.name for d in found})})")
-        found = [d for d in found if d.parent.name in cells]
+                             f"{sorted({seed.cell_folder for seed in found})})")
+        found = [seed for seed in found if seed.cell_folder in cells]
     if seeds is not None:
         seeds = set(seeds)
-        found = [d for d in found if _seed_number(d) in seeds]
+        found = [seed for seed in found if seed.number in seeds]
     if not found:
         raise ValueError(f"{result_dir}: no finished cell (no best_plan.npy with "
                          f"test_scores.json{' for seeds ' + str(sorted(seeds)) if seeds else ''})")
@@ -236,36 +194,34 @@ def _ranges(cell: str, scenario) -> dict[str, Any]:
 
 def _seed_values(group: Sequence[Mapping[str, Any]], scenario) -> dict[str, Any]:
     """The per-seed values behind a summary row, for the intervals of
-    :mod:`cc_drake.experiment.intervals` (not written to summary.csv): F1 and clustering
-    score per seed, and the test set's group sizes (None without the scenario)."""
+    :mod:`cc_drake.experiment.intervals` (not written to summary.csv): F1 and silhouette
+    per seed, and the test set's group sizes (None without the scenario)."""
     return {"f1_values": [row["f1"] for row in group],
-            "clust_values": [row["silhouette"] for row in group],
+            "silhouette_values": [row["silhouette"] for row in group],
             "test_counts": None if scenario is None else list(scenario.objects.test)}
 
 
 def summarize(rows: Sequence[Mapping[str, Any]], *,
               scenarios: Mapping[str, Any] | None = None) -> list[dict[str, Any]]:
-    """Per cell and planner (first-seen order): mean ± std of F1, clustering score and
-    reward over its seeds, the paper's F1 and clustering score for the row's planner
-    (None when the paper has none), the seed counts and the ranges (SUMMARY_COLUMNS);
-    besides, the per-seed values ``f1_values``, ``clust_values`` and the test set's
-    ``test_counts`` (for intervals; not in summary.csv).
+    """Per cell and planner (first-seen order): mean ± std of F1, silhouette and reward
+    over its seeds, the paper's F1 and silhouette-based clustering score for the row's
+    planner (None when the paper has none), the seed counts and the ranges
+    (SUMMARY_COLUMNS); besides, the per-seed values ``f1_values``, ``silhouette_values``
+    and the test set's ``test_counts`` (for intervals; not in summary.csv).
     ``scenarios``: cell -> scenario (:func:`cell_scenarios`) for the ranges."""
     cells: dict[tuple[str, str], list[dict[str, Any]]] = {}
     for row in rows:
-        row = normalise_row(row)
         cells.setdefault((row["cell"], row["planner"]), []).append(row)
     summary = []
     for (cell, planner), group in cells.items():
-        (f1_mean, f1_std), (cl_mean, cl_std), (r_mean, r_std) = (
-            _stats([row[key] for row in group]) for key in ("f1", "silhouette", "reward")
-        )
-        paper_f1, paper_clust = paper_values(cell, planner)
+        stats = {}
+        for score in SCORES:
+            stats[f"{score}_mean"], stats[f"{score}_std"] = _stats([row[score] for row in group])
+        paper_f1, paper_silhouette = paper_values(cell, planner)
         summary.append({
             "rq": group[0]["rq"], "cell": cell, "factor": group[0].get("factor", ""),
-            "planner": planner, "n_seeds": len(group), "f1_mean": f1_mean, "f1_std": f1_std,
-            "clust_mean": cl_mean, "clust_std": cl_std, "r_mean": r_mean, "r_std": r_std,
-            "paper_f1": paper_f1, "paper_clust": paper_clust,
+            "planner": planner, "n_seeds": len(group), **stats,
+            "paper_f1": paper_f1, "paper_silhouette": paper_silhouette,
             "n_degenerate": _count(group, "degenerate", lambda value: value is not None),
             "n_failed_seeds": _count(group, "n_failed", lambda value: bool(value)),
             **_ranges(cell, (scenarios or {}).get(cell)),
@@ -285,21 +241,21 @@ def _csv_value(value: Any) -> str:
 def write_results(out: Path, rows: Sequence[Mapping[str, Any]], *, rq: str) -> str:
     """Write results.json/.csv, summary.csv and table.md; returns the table text.
 
-    Rows may use the legacy keys; ``degenerate`` and ``n_failed`` are filled in from
-    the seeds' test_scores.json when a row lacks them. Raises ValueError for no rows.
+    ``degenerate`` and ``n_failed`` are filled in from the seeds' test_scores.json when a
+    row lacks them. Raises ValueError for no rows.
     """
-    out = Path(out)
+    folder = ResultsPaths(out)
     if not rows:
         raise ValueError(f"{out}: no finished cell x seed to write results for")
-    rows = attach_seed_details(out, [normalise_row(row) for row in rows])
-    write_json_atomic(out / "results.json", rows)
-    write_csv_atomic(out / "results.csv", RESULT_COLUMNS,
+    rows = attach_seed_details(out, rows)
+    write_json_atomic(folder.results_json, rows)
+    write_csv_atomic(folder.results_csv, RESULT_COLUMNS,
                      [[_csv_value(row.get(k)) for k in RESULT_COLUMNS] for row in rows])
     summary = summarize(rows, scenarios=cell_scenarios(out, [row["cell"] for row in rows]))
-    write_csv_atomic(out / "summary.csv", SUMMARY_COLUMNS,
+    write_csv_atomic(folder.summary, SUMMARY_COLUMNS,
                      [[_csv_value(row[k]) for k in SUMMARY_COLUMNS] for row in summary])
     table = render_table(rq, summary)
-    write_text_atomic(out / "table.md", table)
+    write_text_atomic(folder.table, table)
     return table
 
 

@@ -16,8 +16,7 @@ optional files make the plots that need them skip that seed)::
 
 :func:`read_results_folder` reads a whole folder for ``cc-drake report``: its
 ``config.yaml``, its rows (``results.json``, or every ``test_scores.json`` when
-there is none; the legacy keys ``c, s, r`` read as ``f1, silhouette, reward``),
-the cells' scenarios and the ``plots/**/*.png`` files.
+there is none), the cells' scenarios and the ``plots/**/*.png`` files.
 """
 
 from __future__ import annotations
@@ -50,39 +49,47 @@ class SeedRun:
     seed: int
     path: Path
 
-    def has(self, name: str) -> bool:
-        return (self.path / name).is_file()
+    @property
+    def files(self):
+        """The seed folder's :class:`~cc_drake.experiment.layout.SeedPaths`
+        (``run.files.test_scores.is_file()``: finished)."""
+        from cc_drake.experiment.layout import SeedPaths  # the package's import is heavy
 
-    def _Require(self, name: str) -> Path:
-        path = self.path / name
+        return SeedPaths(self.path)
+
+    def _Require(self, path: Path) -> Path:
         if not path.is_file():
-            raise FileNotFoundError(f"{self.path}: no {name}")
+            raise FileNotFoundError(f"{self.path}: no {path.name}")
         return path
 
     def scenario(self):
         """The cell's scenario (``scenario.yaml``)."""
         from cc_drake.scenarios import read_scenario
 
-        return read_scenario(self._Require("scenario.yaml"))
+        return read_scenario(self._Require(self.files.scenario))
 
     def best_plan(self) -> np.ndarray:
         """(6, 9) the best plan, actions in [-1, 1]."""
-        return np.load(self._Require("best_plan.npy"))
+        return np.load(self._Require(self.files.best_plan))
 
     def test_trajectories(self) -> np.ndarray:
         """(N, 198, 3) test cube positions in metres (all NaN for a failed episode)."""
-        return np.load(self._Require("test_trajectories.npy"))
+        return np.load(self._Require(self.files.test_trajectories))
 
     def test_labels(self) -> np.ndarray:
         """(N,) int true group of each test object."""
-        return np.load(self._Require("test_labels.npy")).astype(int)
+        return np.load(self._Require(self.files.test_labels)).astype(int)
+
+    def test_factors(self) -> np.ndarray:
+        """(N, 5) the test objects' factors, FACTOR_NAMES order."""
+        return np.load(self._Require(self.files.test_factors))
 
     def test_scores(self) -> dict:
-        return json.loads(self._Require("test_scores.json").read_text(encoding="utf-8"))
+        return json.loads(self._Require(self.files.test_scores).read_text(encoding="utf-8"))
 
     def iterations(self) -> dict[str, np.ndarray | list[str]]:
         """``iterations.csv`` by column (see :func:`read_csv_columns`)."""
-        return read_csv_columns(self._Require("iterations.csv"))
+        return read_csv_columns(self._Require(self.files.iterations))
 
 
 def read_csv_columns(path: str | os.PathLike) -> dict[str, np.ndarray | list[str]]:
@@ -113,7 +120,9 @@ def find_runs(result_dir: str | os.PathLike) -> list[SeedRun]:
     Raises:
         FileNotFoundError: ``result_dir`` has no ``cells`` folder or no seed folder.
     """
-    cells_dir = Path(result_dir) / "cells"
+    from cc_drake.experiment.layout import ResultsPaths
+
+    cells_dir = ResultsPaths(result_dir).cells
     if not cells_dir.is_dir():
         raise FileNotFoundError(
             f"{result_dir}: not a results folder (no 'cells' folder; run "
@@ -164,25 +173,17 @@ def select_run(
 
 
 def score_summary(scores: dict) -> str:
-    """A short text of the headline test scores found in ``test_scores.json``.
-
-    Looks for top-level numbers under common names (reward/R, C/f1, S/silhouette);
-    a mean over objects or seeds is shown as is.
+    """A short text of the test scores of ``test_scores.json`` (reward, f1, silhouette;
+    those it lacks are left out).
 
     >>> score_summary({"f1": 1.0, "silhouette": 0.52, "other": "x"})
-    'C = 1, S = 0.52'
+    'f1 = 1, silhouette = 0.52'
     """
     found = []
-    for label, keys in (
-        ("R", ("R", "r", "reward")),
-        ("C", ("C", "c", "f1", "F1")),
-        ("S", ("S", "s", "silhouette")),
-    ):
-        for key in keys:
-            value = scores.get(key) if isinstance(scores, dict) else None
-            if isinstance(value, (int, float)) and not isinstance(value, bool):
-                found.append(f"{label} = {value:.3g}")
-                break
+    for key in ("reward", "f1", "silhouette"):
+        value = scores.get(key) if isinstance(scores, dict) else None
+        if isinstance(value, (int, float)) and not isinstance(value, bool):
+            found.append(f"{key} = {value:.3g}")
     return ", ".join(found)
 
 
@@ -252,7 +253,9 @@ class ResultsFolder:
 def _read_config(path: Path) -> dict[str, Any]:
     import yaml
 
-    config_path = path / "config.yaml"
+    from cc_drake.experiment.layout import ResultsPaths
+
+    config_path = ResultsPaths(path).config
     if not config_path.is_file():
         raise ValueError(
             f"{path}: not a results folder of 'cc-drake experiment' (no config.yaml)"
@@ -268,16 +271,17 @@ def _read_config(path: Path) -> dict[str, Any]:
 
 def _read_rows(path: Path) -> tuple[list[Any], Path]:
     """The raw rows and the file(s) they came from (results.json, else the cells)."""
+    from cc_drake.experiment.layout import ResultsPaths, SeedPaths
     from cc_drake.files import read_json
 
-    results = path / "results.json"
-    if results.is_file():
-        rows = read_json(results, what="results")
+    folder = ResultsPaths(path)
+    if folder.results_json.is_file():
+        rows = read_json(folder.results_json, what="results")
         if not isinstance(rows, list):
-            raise ValueError(f"{results} is corrupt: not a list of rows")
-        return rows, results
-    files = sorted((path / "cells").glob("**/seed_*/test_scores.json"))
-    return [read_json(file, what="test scores") for file in files], path / "cells"
+            raise ValueError(f"{folder.results_json} is corrupt: not a list of rows")
+        return rows, folder.results_json
+    files = sorted(folder.cells.glob(f"**/seed_*/{SeedPaths.TEST_SCORES}"))
+    return [read_json(file, what="test scores") for file in files], folder.cells
 
 
 def read_results_folder(path: str | os.PathLike) -> ResultsFolder:
@@ -294,7 +298,6 @@ def read_results_folder(path: str | os.PathLike) -> ResultsFolder:
         RESULT_COLUMNS,
         attach_seed_details,
         cell_scenarios,
-        normalise_row,
     )
 
     path = Path(path)
@@ -306,7 +309,8 @@ def read_results_folder(path: str | os.PathLike) -> ResultsFolder:
         raise ValueError(f"{path}: no finished cell x seed yet ({source} holds no rows)")
     rows = []
     for index, row in enumerate(raw):
-        row = normalise_row(row, source=f"row {index} of {source}")
+        if not isinstance(row, dict):
+            raise ValueError(f"row {index} of {source} is not a mapping: {row!r}")
         missing = [key for key in REQUIRED_KEYS if key not in row]
         if missing:
             raise ValueError(f"row {index} of {source} lacks {', '.join(missing)}")
