@@ -46,11 +46,12 @@ from cc_drake.estimation.config import TreeConfig
 from cc_drake.estimation.node import NodeClassifier, node_ids, split
 from cc_drake.estimation.tree import NODE_FILES, PlanTree, read_tree_config, rollout_engines
 from cc_drake.experiment import CEMPlanner, CheckpointStore, PlanObjective, SearchProblem
-from cc_drake.experiment.config import config_differences, derived_seeds
+from cc_drake.experiment.config import derived_seeds
 from cc_drake.experiment.files import write_json_atomic, write_npy_atomic, write_text_atomic
 from cc_drake.experiment.lock import FolderLock
 from cc_drake.experiment.manifest import check_manifest, remove_manifest, write_manifest
 from cc_drake.factors import FACTOR_NAMES
+from cc_drake.typed_yaml import config_differences
 
 __all__ = ["build_tree", "node_episodes", "node_scenario"]
 

@@ -11,7 +11,8 @@ change a result. How the run is executed (backend, workers, progress bar) can no
 rollout engine's trajectories are bitwise identical for every backend and worker count),
 so it is not part of the config.
 
-Profiles (:func:`profile_config`), the object counts per set being group 0 + group 1:
+Profiles are data, ``profiles/<profile>.yaml`` in this package (the keys each sets, laid
+over the defaults; :func:`profile_config`), the object counts per set being group 0 + group 1:
 
 =========  ============================  ===========  ==========  =====  =======================
 profile    CEM plans x iterations        fit / eval   test        seeds  scorer
@@ -39,23 +40,24 @@ depend on the planner, so CEM and PPO of the same seed see the same cubes. The `
 fields of ``cem`` and ``ppo`` are replaced by the derived planner seed of each cell.
 """
 
-import copy
 import dataclasses
-import math
+import functools
 import os
 import zlib
 from collections.abc import Mapping
+from importlib import resources
 from pathlib import Path
-from typing import Any, Optional, Union, get_args, get_origin
+from typing import Any, Optional, Union
 
 import numpy as np
 
 from cc_drake.checks import is_int
 from cc_drake.planners.cem_config import CEMConfig
-from cc_drake.planners.ppo_config import PPO_PRESETS, PPOConfig
+from cc_drake.planners.ppo_config import PPOConfig
 from cc_drake.scenarios.model import ObjectCounts
 from cc_drake.scene.config import SceneConfig, check_plant_config
 from cc_drake.scoring.config import ScorerConfig
+from cc_drake.typed_yaml import config_differences, load_typed
 
 __all__ = [
     "PLANNERS",
@@ -75,6 +77,7 @@ PLANNER_SECTIONS: dict[str, str] = {"cem": "cem", "ppo": "ppo", "random": "cem",
 (random search: CEM's budget; PPO without updates: all of PPO's)."""
 RESEARCH_QUESTIONS: tuple[str, ...] = ("rq1", "rq2", "rq3", "rq4", "rq5")
 PROFILES: tuple[str, ...] = ("quick", "default", "paper")
+"""The profiles, in the order the help lists them: one ``profiles/<name>.yaml`` each."""
 
 
 def _require(condition: bool, message: str) -> None:
@@ -186,24 +189,25 @@ class ExperimentConfig:
 def profile_config(profile: str, **fields: Any) -> ExperimentConfig:
     """The config of a profile (see the module doc), with ``fields`` replacing its own.
 
+    A profile is data: ``profiles/<profile>.yaml`` in this package, the keys it sets
+    laid over :class:`ExperimentConfig`'s defaults (as a ``--config`` file is).
+
     >>> profile_config("paper", rq="rq1").cem.sampler
     'uniform'
     """
     _require(profile in PROFILES,
              f"profile {profile!r} is unknown; choose one of {', '.join(PROFILES)}")
-    if profile == "quick":
-        base = dict(seeds=1, cem=CEMConfig(n_plans=4, n_iterations=4),
-                    objects=_objects(5, 5, 5))
-    elif profile == "default":
-        base = dict(seeds=3, cem=CEMConfig(n_plans=5, n_iterations=10),
-                    objects=_objects(10, 10, 10))
-    else:
-        base = dict(seeds=5, cem=CEMConfig(n_plans=5, n_iterations=100, elite_fraction=0.4,
-                                           sampler="uniform"),
-                    objects=_objects(5, 5, 10), scorer=ScorerConfig.original())
-    preset = PPO_PRESETS["paper" if profile == "paper" else "default"]
-    base["ppo"] = PPOConfig.matching_cem(base["cem"], preset)
-    return ExperimentConfig(profile=profile, **{**base, **fields})
+    try:
+        config = load_typed(_profile_text(profile), schema=ExperimentConfig)
+    except ValueError as error:
+        raise ValueError(f"profile {profile} (profiles/{profile}.yaml): {error}") from None
+    return dataclasses.replace(config, profile=profile, **fields)
+
+
+@functools.cache
+def _profile_text(profile: str) -> str:
+    return (resources.files("cc_drake.experiment") / "profiles" / f"{profile}.yaml"
+            ).read_text(encoding="utf-8")
 
 
 def resolve_config(
@@ -263,9 +267,6 @@ def load_config(path: Union[str, os.PathLike],  # noqa: UP007
     type or an invalid value is a ValueError naming the file and the key
     (``config.yaml: scene.plant.time_step: expected a number, got 'fast'``).
     """
-    import yaml
-    from pydrake.common.yaml import yaml_load_typed
-
     path = Path(path)
     try:
         text = path.read_text(encoding="utf-8")
@@ -276,75 +277,9 @@ def load_config(path: Union[str, os.PathLike],  # noqa: UP007
                          "UTF-8); give a YAML file such as a results folder's config.yaml"
                          ) from None
     try:
-        data = yaml.safe_load(text)
-    except yaml.YAMLError as error:
-        raise ValueError(f"config file {path}: not valid YAML ({error})") from None
-    if data is None:
-        data = {}
-    try:
-        _check_keys(data, ExperimentConfig, "")
+        return load_typed(text, schema=ExperimentConfig, defaults=defaults)
     except ValueError as error:
         raise ValueError(f"config file {path}: {error}") from None
-    base = defaults if defaults is not None else ExperimentConfig()
-    try:
-        config = yaml_load_typed(schema=ExperimentConfig, data=text or "{}",
-                                 defaults=copy.deepcopy(base))
-        config.validate()
-    except (ValueError, TypeError, RuntimeError) as error:
-        raise ValueError(f"config file {path}: {error}") from None
-    return config
-
-
-def _fields(schema) -> dict[str, Any]:
-    """Field name -> type of a dataclass or of a pydrake config struct."""
-    if dataclasses.is_dataclass(schema):
-        return {f.name: f.type for f in dataclasses.fields(schema)}
-    return {f.name: f.type for f in schema.__fields__}
-
-
-def _check_keys(data: Any, schema, where: str) -> None:
-    """ValueError naming the first unknown key or wrongly typed value of ``data``."""
-    label = where.rstrip(".") or "the file"
-    if not isinstance(data, Mapping):
-        raise ValueError(f"{label}: expected a mapping of keys, got {data!r}")
-    fields = _fields(schema)
-    for key, value in data.items():
-        name = f"{where}{key}"
-        if key not in fields:
-            raise ValueError(f"{name}: unknown key; known keys here: {', '.join(fields)}")
-        _check_value(value, fields[key], name)
-
-
-def _check_value(value: Any, kind, name: str) -> None:
-    origin, args = get_origin(kind), get_args(kind)
-    if origin is Union:
-        options = [a for a in args if a is not type(None)]
-        if value is None and len(options) < len(args):
-            return
-        _check_value(value, options[0], name)
-        return
-    if origin is list:
-        if not isinstance(value, list):
-            raise ValueError(f"{name}: expected a list, got {value!r}")
-        for index, item in enumerate(value):
-            _check_value(item, args[0], f"{name}[{index}]")
-        return
-    if kind is bool:
-        ok, what = isinstance(value, bool), "true or false"
-    elif kind is int:
-        ok, what = is_int(value), "an integer"
-    elif kind is float:
-        ok = isinstance(value, int | float) and not isinstance(value, bool)
-        what = "a number"
-    elif kind is str:
-        ok, what = isinstance(value, str), "a string"
-    elif dataclasses.is_dataclass(kind) or hasattr(kind, "__fields__"):
-        _check_keys(value, kind, f"{name}.")
-        return
-    else:
-        return
-    if not ok:
-        raise ValueError(f"{name}: expected {what}, got {value!r}")
 
 
 def derived_seeds(seed: int, cell: str) -> tuple[int, int]:
@@ -374,16 +309,3 @@ def run_differences(old: Mapping[str, Any], new: Mapping[str, Any],
     drop = set(ignore) | set(unused)
     return config_differences({k: v for k, v in old.items() if k not in drop},
                               {k: v for k, v in new.items() if k not in drop})
-
-
-def config_differences(old: Mapping[str, Any], new: Mapping[str, Any], prefix: str = "") -> list[str]:
-    """``"key: old -> new"`` for every leaf where two config dicts differ."""
-    out = []
-    for key in sorted(set(old) | set(new), key=str):
-        a, b = old.get(key, "<missing>"), new.get(key, "<missing>")
-        if isinstance(a, Mapping) and isinstance(b, Mapping):
-            out += config_differences(a, b, f"{prefix}{key}.")
-        elif a != b and not (isinstance(a, float) and isinstance(b, float)
-                             and math.isnan(a) and math.isnan(b)):
-            out.append(f"{prefix}{key}: {a!r} (folder) vs {b!r} (now)")
-    return out

@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from cc_drake.experiment.config import config_differences, derived_seeds
+from cc_drake.experiment.config import derived_seeds
 from cc_drake.experiment.files import (
     write_json_atomic,
     write_npy_atomic,
@@ -35,6 +35,7 @@ from cc_drake.factors import FACTOR_NAMES, FACTOR_RANGES, Factors
 from cc_drake.identify.config import IdentifyConfig
 from cc_drake.identify.posterior import Posterior
 from cc_drake.identify.simulate import from_unit, sample_cubes, simulate_chunks, to_unit
+from cc_drake.typed_yaml import config_differences
 
 __all__ = ["Identification", "Identifier", "build_identifier", "check_factor_values",
            "default_engines"]
