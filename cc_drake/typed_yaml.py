@@ -6,7 +6,8 @@ is written with ``yaml_dump_typed`` and read with :func:`load_typed`, which chec
 key of the text against the schema before Drake's ``yaml_load_typed`` sets the fields, so
 an unknown key or a value of the wrong type is named (``scene.plant.time_step: expected a
 number, got 'fast'``) rather than reported by Drake deep inside, then runs the config's
-own ``validate()``. :func:`config_differences` names what differs between two configs
+own ``validate()``. A profile is such a text shipped as package data
+(``<package>/profiles/<name>.yaml``, :func:`load_profile`). :func:`config_differences` names what differs between two configs
 (their plain-data dicts), as a resumed run reports a folder holding another config.
 
 >>> import dataclasses
@@ -26,13 +27,15 @@ ValueError: plan: unknown key; known keys here: plans
 
 import copy
 import dataclasses
+import functools
 import math
 from collections.abc import Mapping
+from importlib import resources
 from typing import Any, Union, get_args, get_origin
 
 from cc_drake.checks import is_int
 
-__all__ = ["check_keys", "config_differences", "load_typed"]
+__all__ = ["check_keys", "config_differences", "load_profile", "load_typed"]
 
 
 def load_typed(text: str, *, schema, defaults=None):
@@ -58,6 +61,21 @@ def load_typed(text: str, *, schema, defaults=None):
     except (TypeError, RuntimeError) as error:
         raise ValueError(str(error)) from None
     return config
+
+
+def load_profile(package: str, name: str, *, schema):
+    """The ``schema`` config of the profile ``name`` of ``package`` (a module name): its
+    ``profiles/<name>.yaml`` laid over ``schema()``; ValueError naming the file if it is
+    not a valid config (each call returns a new config)."""
+    try:
+        return load_typed(_profile_text(package, name), schema=schema)
+    except ValueError as error:
+        raise ValueError(f"profile {name} (profiles/{name}.yaml): {error}") from None
+
+
+@functools.cache
+def _profile_text(package: str, name: str) -> str:
+    return (resources.files(package) / "profiles" / f"{name}.yaml").read_text(encoding="utf-8")
 
 
 def _fields(schema) -> dict[str, Any]:

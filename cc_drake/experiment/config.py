@@ -41,11 +41,9 @@ fields of ``cem`` and ``ppo`` are replaced by the derived planner seed of each c
 """
 
 import dataclasses
-import functools
 import os
 import zlib
 from collections.abc import Mapping
-from importlib import resources
 from pathlib import Path
 from typing import Any, Optional, Union
 
@@ -57,7 +55,7 @@ from cc_drake.planners.ppo_config import PPOConfig
 from cc_drake.scenarios.model import ObjectCounts
 from cc_drake.scene.config import SceneConfig, check_plant_config
 from cc_drake.scoring.config import ScorerConfig
-from cc_drake.typed_yaml import config_differences, load_typed
+from cc_drake.typed_yaml import config_differences, load_profile, load_typed
 
 __all__ = [
     "PLANNERS",
@@ -197,17 +195,8 @@ def profile_config(profile: str, **fields: Any) -> ExperimentConfig:
     """
     _require(profile in PROFILES,
              f"profile {profile!r} is unknown; choose one of {', '.join(PROFILES)}")
-    try:
-        config = load_typed(_profile_text(profile), schema=ExperimentConfig)
-    except ValueError as error:
-        raise ValueError(f"profile {profile} (profiles/{profile}.yaml): {error}") from None
+    config = load_profile("cc_drake.experiment", profile, schema=ExperimentConfig)
     return dataclasses.replace(config, profile=profile, **fields)
-
-
-@functools.cache
-def _profile_text(profile: str) -> str:
-    return (resources.files("cc_drake.experiment") / "profiles" / f"{profile}.yaml"
-            ).read_text(encoding="utf-8")
 
 
 def resolve_config(

@@ -23,7 +23,6 @@ import time
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from cc_drake.experiment.config import derived_seeds
 from cc_drake.experiment.files import (
@@ -35,7 +34,7 @@ from cc_drake.factors import FACTOR_NAMES, FACTOR_RANGES, Factors
 from cc_drake.identify.config import IdentifyConfig
 from cc_drake.identify.posterior import Posterior
 from cc_drake.identify.simulate import from_unit, sample_cubes, simulate_chunks, to_unit
-from cc_drake.typed_yaml import config_differences
+from cc_drake.typed_yaml import config_differences, load_typed
 
 __all__ = ["Identification", "Identifier", "build_identifier", "check_factor_values",
            "default_engines"]
@@ -148,13 +147,16 @@ class Identifier:
 
 
 def read_config(folder: Path) -> IdentifyConfig:
+    """The IdentifyConfig of a build folder; ValueError naming the file."""
+    path = Path(folder) / "config.yaml"
     try:
-        data = yaml.safe_load((Path(folder) / "config.yaml").read_text())
-    except (OSError, yaml.YAMLError) as error:
-        raise ValueError(f"{folder}/config.yaml: not readable ({error})") from None
-    if not isinstance(data, dict):
-        raise ValueError(f"{folder}/config.yaml: not an identify config")
-    return IdentifyConfig.from_dict(data)
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as error:
+        raise ValueError(f"{path}: not readable ({error})") from None
+    try:
+        return load_typed(text, schema=IdentifyConfig)
+    except ValueError as error:
+        raise ValueError(f"{path}: not an identify config ({error})") from None
 
 
 def _prepare_folder(out: Path, config: IdentifyConfig) -> Path:
@@ -166,7 +168,7 @@ def _prepare_folder(out: Path, config: IdentifyConfig) -> Path:
                              "resume it, or choose another --out")
     try:
         out.mkdir(parents=True, exist_ok=True)
-        write_text_atomic(out / "config.yaml", yaml.safe_dump(config.to_dict(), sort_keys=False))
+        write_text_atomic(out / "config.yaml", config.to_yaml())
     except OSError as error:
         raise PermissionError(f"output folder {out} is not writable: {error}") from None
     if not (out / "versions.json").exists():

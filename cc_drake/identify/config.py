@@ -1,8 +1,13 @@
 """What an identifier is built from: the design of its pushes, the budget, the seed.
 
 An :class:`IdentifyConfig` is plain data, written as ``config.yaml`` into the build
-folder (``yaml.safe_dump`` of :meth:`IdentifyConfig.to_dict`); a folder holding another
-config is refused, naming the fields that differ.
+folder with Drake's typed YAML (:meth:`IdentifyConfig.to_yaml`) and read back with
+:func:`cc_drake.typed_yaml.load_typed`; a folder holding another config is refused, naming
+the fields that differ. The profiles are data too: ``profiles/<profile>.yaml`` in this
+package, the keys each sets laid over the defaults (:func:`resolve_identify_config`).
+
+This module deliberately does not use ``from __future__ import annotations``: Drake's
+``yaml_load_typed`` reads the field types from the class.
 
 The simulation budget is counted in episodes and shared by the design and the training
 set: a ``cem`` design spends ``search_episodes`` on its searches and trains on
@@ -10,14 +15,12 @@ set: a ``cem`` design spends ``search_episodes`` on its searches and trains on
 ``budget // pushes`` cubes, so the designs are compared at equal budget.
 """
 
-from __future__ import annotations
-
 import dataclasses
-from collections.abc import Mapping
-from typing import Any
+from typing import Any, Optional
 
 from cc_drake.checks import is_int
 from cc_drake.factors import FACTOR_NAMES
+from cc_drake.typed_yaml import load_profile
 
 __all__ = ["DESIGNS", "ESTIMATORS", "PROFILES", "IdentifyConfig", "resolve_identify_config"]
 
@@ -26,12 +29,15 @@ DESIGNS = ("random", "cem")
 ESTIMATORS = ("nsf", "maf")
 """sbi's density estimators offered (a neural spline flow, a masked autoregressive flow)."""
 PROFILES = ("quick", "default")
+"""The budget presets, one ``profiles/<name>.yaml`` each: ``quick`` is a smoke build of
+seconds of simulation for a random design, ``default`` the measured build of
+docs/identify.md."""
 
 MAX_PUSHES = len(FACTOR_NAMES)
 """At most one push per factor: the cem design searches one plan per factor."""
 
 
-@dataclasses.dataclass(frozen=True)
+@dataclasses.dataclass
 class IdentifyConfig:
     """How an identifier is built.
 
@@ -59,10 +65,18 @@ class IdentifyConfig:
     chunk: int = 50
 
     def __post_init__(self) -> None:
+        self.validate()
+
+    def validate(self) -> None:
+        """ValueError naming the first invalid field (run it again after changing fields;
+        a typed-YAML load does)."""
         _check_int("pushes", self.pushes, 1, MAX_PUSHES)
         if self.design not in DESIGNS:
             raise ValueError(f"design {self.design!r} is unknown; choose one of "
                              f"{', '.join(DESIGNS)}")
+        if self.profile not in PROFILES:
+            raise ValueError(f"profile {self.profile!r} is unknown; choose one of "
+                             f"{', '.join(PROFILES)}")
         if self.estimator not in ESTIMATORS:
             raise ValueError(f"estimator {self.estimator!r} is unknown; choose one of "
                              f"{', '.join(ESTIMATORS)}")
@@ -95,34 +109,27 @@ class IdentifyConfig:
     def train_cubes(self) -> int:
         return (self.budget - self.design_episodes) // self.pushes
 
+    def to_yaml(self) -> str:
+        """The config as Drake's typed YAML (``config.yaml``)."""
+        from pydrake.common.yaml import yaml_dump_typed
+
+        return yaml_dump_typed(self)
+
     def to_dict(self) -> dict[str, Any]:
+        """Plain data, for comparing two configs and for JSON."""
         return dataclasses.asdict(self)
 
-    @classmethod
-    def from_dict(cls, data: Mapping[str, Any]) -> IdentifyConfig:
-        unknown = sorted(set(data) - {f.name for f in dataclasses.fields(cls)})
-        if unknown:
-            raise ValueError(f"identify config: unknown field(s) {unknown}")
-        return cls(**data)
 
-
-def _check_int(name: str, value: Any, low: int, high: int | None = None) -> None:
+def _check_int(name: str, value: Any, low: int, high: Optional[int] = None) -> None:  # noqa: UP045
     if not is_int(value) or value < low or (high is not None and value > high):
         bound = f"in {low}..{high}" if high is not None else f">= {low}"
         raise ValueError(f"{name} {value!r} is invalid: must be an integer {bound}")
 
 
-_PROFILES = {
-    # A smoke build: seconds of simulation for a random design.
-    "quick": dict(budget=240, cem_plans=2, cem_iterations=1, cem_objects=2),
-    # The measured build of docs/identify.md.
-    "default": dict(budget=900, cem_plans=3, cem_iterations=2, cem_objects=3),
-}
-
-
 def resolve_identify_config(*, pushes: int = 3, design: str = "random",
                             profile: str = "default", seed: int = 0,
-                            budget: int | None = None, **overrides: Any) -> IdentifyConfig:
+                            budget: Optional[int] = None,  # noqa: UP045
+                            **overrides: Any) -> IdentifyConfig:
     """The config of a profile (``quick`` or ``default``), with optional overrides.
 
     >>> resolve_identify_config(pushes=3, design="random").train_cubes
@@ -130,10 +137,11 @@ def resolve_identify_config(*, pushes: int = 3, design: str = "random",
     >>> resolve_identify_config(pushes=3, design="cem").train_cubes
     216
     """
-    if profile not in _PROFILES:
+    if profile not in PROFILES:
         raise ValueError(f"profile {profile!r} is unknown; choose one of {', '.join(PROFILES)}")
-    fields = dict(_PROFILES[profile])
+    fields = {k: v for k, v in overrides.items() if v is not None}
     if budget is not None:
         fields["budget"] = budget
-    fields.update({k: v for k, v in overrides.items() if v is not None})
-    return IdentifyConfig(pushes=pushes, design=design, profile=profile, seed=seed, **fields)
+    base = load_profile("cc_drake.identify", profile, schema=IdentifyConfig)
+    return dataclasses.replace(base, pushes=pushes, design=design, profile=profile, seed=seed,
+                               **fields)

@@ -1,8 +1,12 @@
 """The identifier's config: the budget split between design and training, bad values."""
 
+from importlib import resources
+
 import pytest
 
 from cc_drake.identify import IdentifyConfig, resolve_identify_config
+from cc_drake.identify.config import PROFILES
+from cc_drake.typed_yaml import load_typed
 
 
 def test_equal_budget_split_between_design_and_training():
@@ -29,6 +33,22 @@ def test_unknown_profile_and_round_trip():
     with pytest.raises(ValueError, match="profile 'huge'"):
         resolve_identify_config(profile="huge")
     config = resolve_identify_config(pushes=2, design="cem", profile="quick", seed=3)
-    assert IdentifyConfig.from_dict(config.to_dict()) == config
-    with pytest.raises(ValueError, match="unknown field"):
-        IdentifyConfig.from_dict({**config.to_dict(), "extra": 1})
+    assert load_typed(config.to_yaml(), schema=IdentifyConfig) == config
+    with pytest.raises(ValueError, match="extra: unknown key"):
+        load_typed(config.to_yaml() + "extra: 1\n", schema=IdentifyConfig)
+
+
+# The values of the profiles when they were a dict in identify/config.py.
+BEFORE = {"quick": dict(budget=240, cem_plans=2, cem_iterations=1, cem_objects=2),
+          "default": dict(budget=900, cem_plans=3, cem_iterations=2, cem_objects=3)}
+
+
+@pytest.mark.parametrize("profile", PROFILES)
+def test_the_profiles_are_data_with_the_values_the_code_had(profile):
+    shipped = resources.files("cc_drake.identify") / "profiles"
+    assert sorted(p.name for p in shipped.iterdir() if p.name.endswith(".yaml")) == sorted(
+        f"{name}.yaml" for name in PROFILES)
+    config = resolve_identify_config(pushes=2, design="cem", profile=profile, seed=4)
+    assert {name: getattr(config, name) for name in BEFORE[profile]} == BEFORE[profile]
+    assert (config.pushes, config.design, config.profile, config.seed) == (2, "cem", profile, 4)
+    assert resolve_identify_config(profile=profile, budget=1000).budget == 1000
