@@ -89,12 +89,13 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     return parser
 
 
-def _engines(args):
+def _engines(args, scene):
+    """The rollout engines of the options, in ``scene`` (the tree's)."""
     from cc_drake.estimation import rollout_engines
     from cc_drake.experiment.runner import _check_execution
 
     return rollout_engines(backend=args.backend,
-                           workers=_check_execution(args.backend, args.workers))
+                           workers=_check_execution(args.backend, args.workers), config=scene)
 
 
 def run_build(args: argparse.Namespace) -> int:
@@ -104,7 +105,7 @@ def run_build(args: argparse.Namespace) -> int:
         factor=args.factor, depth=args.depth, profile=args.profile, nuisance=args.nuisance,
         seed=args.seed, assignment=args.assignment, n_iterations=args.iterations,
         n_plans=args.plans, objects=args.objects, references=args.references)
-    engines = _engines(args)
+    engines = _engines(args, config.scene)
     try:
         tree = build_tree(config=config, out=args.out, engines=engines, quiet=args.quiet)
     except KeyboardInterrupt:
@@ -118,9 +119,10 @@ def run_build(args: argparse.Namespace) -> int:
 
 
 def run_evaluate(args: argparse.Namespace) -> int:
+    from cc_drake.estimation import read_tree_config
     from cc_drake.estimation.evaluate import evaluate_tree
 
-    engines = _engines(args)
+    engines = _engines(args, read_tree_config(args.tree).scene)
     report = evaluate_tree(directory=args.tree, cubes=args.cubes, nuisance=args.nuisance,
                            baseline=args.baseline, seed=args.seed, engines=engines,
                            quiet=args.quiet)
@@ -141,7 +143,7 @@ def run_cube(args: argparse.Namespace) -> int:
                          "and the cube is simulated with the value you give")
     check_value(tree.factor, given[tree.factor], tree.config.interval)
     factors = Factors(**given)
-    estimate = tree.estimate(factors, engines=_engines(args))
+    estimate = tree.estimate(factors, engines=_engines(args, tree.config.scene))
     if args.json:
         print(json.dumps({**estimate.to_dict(), "true_value": given[tree.factor],
                           "covered": estimate.interval[0] <= given[tree.factor]

@@ -1,6 +1,7 @@
 """Estimating a factor's value with a tree of experiments (plans), and a baseline.
 
-- :class:`TreeConfig`, :func:`resolve_tree_config`: which factor, depth, budget.
+- :class:`TreeConfig`, :func:`resolve_tree_config`, :func:`read_tree_config`: which
+  factor, depth, budget and scene.
 - :func:`build_tree`: every node's plan searched by CEM to split its interval in two
   halves; resumable node by node. :class:`PlanTree`: load a tree folder, estimate a
   cube (interval, path, per-decision margin).
@@ -19,7 +20,13 @@ from cc_drake.estimation.config import (
     resolve_tree_config,
 )
 from cc_drake.estimation.node import Decision, NodeClassifier, node_ids
-from cc_drake.estimation.tree import Estimate, PlanTree, TreeNode, rollout_engines
+from cc_drake.estimation.tree import (
+    Estimate,
+    PlanTree,
+    TreeNode,
+    read_tree_config,
+    rollout_engines,
+)
 
 __all__ = [
     "MAX_DEPTH",
@@ -35,6 +42,7 @@ __all__ = [
     "node_episodes",
     "node_ids",
     "node_scenario",
+    "read_tree_config",
     "resolve_tree_config",
     "rollout_engines",
 ]

@@ -40,11 +40,16 @@ from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from cc_drake.estimation.config import TreeConfig
 from cc_drake.estimation.node import NodeClassifier, node_ids, split
-from cc_drake.estimation.tree import NODE_FILES, PlanTree, read_tree_config, rollout_engines
+from cc_drake.estimation.tree import (
+    NODE_FILES,
+    PlanTree,
+    read_tree_config,
+    rollout_engines,
+    scene_recorded,
+)
 from cc_drake.experiment import CEMPlanner, CheckpointStore, PlanObjective, SearchProblem
 from cc_drake.experiment.config import derived_seeds
 from cc_drake.experiment.files import write_json_atomic, write_npy_atomic, write_text_atomic
@@ -100,12 +105,12 @@ def build_tree(
 ) -> PlanTree:
     """Build (or resume) a tree into ``out``; returns the loaded :class:`PlanTree`.
 
-    engines: the simulator, ``factor_sets -> engine`` (default: Drake's rollout engine,
-    threads, 2 workers). callback(node_id, IterationRow) after every CEM iteration.
-    Raises ValueError / PermissionError before any simulation for a folder holding
-    another tree or one that is not writable.
+    engines: the simulator, ``factor_sets -> engine`` (default: Drake's rollout engine in
+    ``config.scene``, threads, 2 workers). callback(node_id, IterationRow) after every
+    CEM iteration. Raises ValueError / PermissionError before any simulation for a
+    folder holding another tree (the scene included) or one that is not writable.
     """
-    engines = rollout_engines(workers=2) if engines is None else engines
+    engines = rollout_engines(workers=2, config=config.scene) if engines is None else engines
     out = _make_folder(Path(out))
     with FolderLock(out):
         _prepare_folder(out, config)
@@ -284,10 +289,10 @@ def _make_folder(out: Path) -> Path:
 
 def _prepare_folder(out: Path, config: TreeConfig) -> None:
     """Write ``out``'s config.yaml and versions.json; refuse a folder holding another
-    tree (ValueError; a failed write is a WriteError naming the file)."""
+    tree (ValueError naming what differs, the scene included; a failed write is a
+    WriteError naming the file)."""
     if (out / "config.yaml").exists():
-        old = read_tree_config(out)
-        differences = config_differences(old.to_dict(), config.to_dict())
+        differences = _differences(out, config)
         if differences:
             raise ValueError(
                 f"{out} holds a tree with a different config ({'; '.join(differences)}); "
@@ -295,11 +300,24 @@ def _prepare_folder(out: Path, config: TreeConfig) -> None:
     elif (out / "nodes").exists():
         raise ValueError(f"{out} has a nodes/ folder but no config.yaml: not a tree folder "
                          "of this program; choose another --out")
-    write_text_atomic(out / "config.yaml", yaml.safe_dump(config.to_dict(), sort_keys=False))
+    write_text_atomic(out / "config.yaml", config.to_yaml())
     if not (out / "versions.json").exists():
         from cc_drake.experiment.results import software_versions
 
         write_json_atomic(out / "versions.json", software_versions())
+
+
+def _differences(out: Path, config: TreeConfig) -> list[str]:
+    """What differs between the tree config in ``out`` and ``config``. A folder whose
+    config.yaml does not record its scene (written before trees recorded theirs) was
+    built in a scene unknown now: that is a difference too."""
+    old, new = read_tree_config(out).to_dict(), config.to_dict()
+    if scene_recorded(out):
+        return config_differences(old, new)
+    del old["scene"], new["scene"]
+    return [*config_differences(old, new),
+            "scene: not recorded (folder: built before trees recorded their scene) vs "
+            "recorded (now); to resume it, add the scene it was built in to its config.yaml"]
 
 
 def _write_build_summary(out: Path, tree: PlanTree) -> None:

@@ -1,34 +1,35 @@
-"""The settings of a plan tree: factor, depth, interval, nuisance, budget, seed.
+"""The settings of a plan tree: factor, depth, interval, nuisance, budget, seed, scene.
 
-A :class:`TreeConfig` is plain data written to ``DIR/config.yaml`` and compared with
-the config of a resumed build (everything in it can change the tree). The CEM budget
-and the scorer are the library's own :class:`cc_drake.planners.CEMConfig` (its seed is
-derived per node) and :class:`cc_drake.scoring.ScorerConfig`; profiles are the experiment
-profiles' plans, iterations and objects (:func:`cc_drake.experiment.profile_config`), so
-``--profile quick`` means the same search in both commands.
+A :class:`TreeConfig` is plain data, made of the library's own config types: the CEM
+budget (:class:`cc_drake.planners.CEMConfig`; its seed is derived per node), the scorer
+(:class:`cc_drake.scoring.ScorerConfig`) and the scene every episode of the tree is
+simulated in (:class:`cc_drake.scene.SceneConfig`: its nodes' searches, references and
+every estimate). It is written to ``DIR/config.yaml`` with Drake's typed YAML and
+compared with the config of a resumed build: everything in it can change the tree, the
+scene included. Profiles are the experiment profiles' plans, iterations, objects and
+scene (:func:`cc_drake.experiment.profile_config`), so ``--profile quick`` means the same
+search in both commands.
 
 Nuisance factors: ``nuisance`` maps other factors to a ``[low, high]`` range they are
 drawn from, uniformly and independently for every object (empty: they stay at their
 defaults). :func:`default_nuisance` is RQ4's choice: every other factor over its full
 range, except the (mass, gravity) pair that RQ4 leaves out.
 
-The YAML is written with ``yaml.safe_dump`` of :meth:`TreeConfig.to_dict`, as the
-node scenarios, which are the scenario layer's own dataclasses, are written with Drake's
-typed YAML.
+This module deliberately does not use ``from __future__ import annotations``: Drake's
+``yaml_load_typed`` reads the field types from the class.
 """
 
-from __future__ import annotations
-
-import dataclasses
+import copy
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Optional, Union
 
 from cc_drake.checks import is_int
 from cc_drake.experiment.config import PROFILES, profile_config
 from cc_drake.factors import FACTOR_NAMES, FACTOR_RANGES, FACTOR_UNITS
 from cc_drake.planners.cem_config import CEMConfig
+from cc_drake.scene.config import SceneConfig
 from cc_drake.scoring.config import ScorerConfig
 
 __all__ = ["MAX_DEPTH", "TreeConfig", "check_value", "default_nuisance", "resolve_tree_config"]
@@ -48,7 +49,7 @@ def _check_factor(factor: Any) -> str:
     return factor
 
 
-def _check_range(name: str, values: Any, what: str) -> tuple[float, float]:
+def _check_range(name: str, values: Any, what: str) -> list[float]:
     """``[low, high]`` inside the factor's full range, low < high."""
     full_low, full_high = FACTOR_RANGES[name]
     try:
@@ -60,10 +61,11 @@ def _check_range(name: str, values: Any, what: str) -> tuple[float, float]:
     if low < full_low or high > full_high:
         _fail(f"{what} {[low, high]} is outside the full range of {name} "
               f"[{full_low:g}, {full_high:g}]")
-    return low, high
+    return [low, high]
 
 
-def check_value(factor: str, value: Any, interval: tuple[float, float] | None = None) -> float:
+def check_value(factor: str, value: Any,
+                interval: Optional[tuple[float, float]] = None) -> float:  # noqa: UP045
     """``value`` as a float inside ``interval`` (default: the factor's full range);
     ValueError naming the factor, the value and the range otherwise.
 
@@ -98,28 +100,30 @@ def default_nuisance(factor: str) -> dict[str, tuple[float, float]]:
     return {other: FACTOR_RANGES[other] for main, other in RQ4_PAIRS if main == factor}
 
 
-@dataclass(frozen=True)
+@dataclass
 class TreeConfig:
     """One plan tree.
 
     factor: the factor estimated. depth: decisions from root to leaf (2**depth leaf
-    intervals, 2**depth - 1 nodes). interval: the root's ``(low, high)``. gap: the
+    intervals, 2**depth - 1 nodes). interval: the root's ``[low, high]``. gap: the
     fraction of a node's width left out between its two halves *during the search*
     (0: adjacent halves, the default; assignment always covers the whole node).
-    nuisance: other factors drawn per object from ``(low, high)``. objects: objects per
+    nuisance: other factors drawn per object from ``[low, high]``. objects: objects per
     half in the fit set and in the eval set of every node's search. references: new
     objects per half the node's plan is run on after the search, added to its
     references (0: only the search's objects). seed: the build's
     seed (node seeds derive from it and the node's id). assignment: how a node assigns
     a new trajectory, "auto" (the default), "nearest", "threshold" or "medoids" (see
-    :mod:`cc_drake.estimation.node`).
+    :mod:`cc_drake.estimation.node`). search: CEM's budget per node. scorer: how a
+    node's plans are scored and its q_M fitted. scene: how every episode of the tree is
+    simulated.
     """
 
     factor: str = "mass"
     depth: int = 3
-    interval: tuple[float, float] = (0.01, 0.5)
+    interval: list[float] = field(default_factory=lambda: list(FACTOR_RANGES["mass"]))
     gap: float = 0.0
-    nuisance: dict[str, tuple[float, float]] = field(default_factory=dict)
+    nuisance: dict[str, list[float]] = field(default_factory=dict)
     profile: str = "quick"
     objects: int = 5
     references: int = 10
@@ -127,13 +131,19 @@ class TreeConfig:
     assignment: str = "auto"
     search: CEMConfig = field(default_factory=CEMConfig)
     scorer: ScorerConfig = field(default_factory=ScorerConfig)
+    scene: SceneConfig = field(default_factory=SceneConfig)
 
     def __post_init__(self) -> None:
+        self.validate()
+
+    def validate(self) -> None:
+        """ValueError naming the first invalid setting; the interval and the nuisance
+        ranges become ``[low, high]`` lists of floats, the nuisance sorted by name (run
+        it again after changing fields; a typed-YAML load does)."""
         _check_factor(self.factor)
         if not (is_int(self.depth) and 1 <= self.depth <= MAX_DEPTH):
             _fail(f"depth {self.depth!r} is invalid: must be an integer from 1 to {MAX_DEPTH}")
-        object.__setattr__(self, "interval",
-                           _check_range(self.factor, self.interval, f"{self.factor} interval"))
+        self.interval = _check_range(self.factor, self.interval, f"{self.factor} interval")
         if not (isinstance(self.gap, float | int) and 0.0 <= self.gap < 1.0):
             _fail(f"gap {self.gap!r} is invalid: must be in [0, 1)")
         nuisance = {}
@@ -142,7 +152,7 @@ class TreeConfig:
                 _fail(f"nuisance factor {name!r} is invalid: must be a factor other than "
                       f"{self.factor} ({', '.join(FACTOR_NAMES)})")
             nuisance[name] = _check_range(name, self.nuisance[name], f"nuisance {name} range")
-        object.__setattr__(self, "nuisance", nuisance)
+        self.nuisance = nuisance
         from cc_drake.estimation.node import ASSIGNMENTS
 
         if self.assignment not in ASSIGNMENTS:
@@ -156,30 +166,27 @@ class TreeConfig:
             _fail(f"references {self.references!r} is invalid: must be an integer >= 0")
         if not (is_int(self.seed) and self.seed >= 0):
             _fail(f"seed {self.seed!r} is invalid: must be an integer >= 0")
-        self.search.validate()
-        self.scorer.validate()
+        for name in ("search", "scorer", "scene"):
+            try:
+                getattr(self, name).validate()
+            except ValueError as error:
+                raise ValueError(f"{name}: {error}") from None
 
     @property
     def n_nodes(self) -> int:
         return 2**self.depth - 1
 
-    def to_dict(self) -> dict[str, Any]:
-        """Plain data (lists, not tuples) for YAML; :meth:`from_dict` inverts it."""
-        data = dataclasses.asdict(self)
-        data["interval"] = list(self.interval)
-        data["nuisance"] = {k: list(v) for k, v in self.nuisance.items()}
-        return data
+    def to_yaml(self) -> str:
+        """The config as Drake's typed YAML (``config.yaml``)."""
+        from pydrake.common.yaml import yaml_dump_typed
 
-    @classmethod
-    def from_dict(cls, data: Mapping[str, Any]) -> TreeConfig:
-        data = dict(data)
-        try:
-            data["search"] = CEMConfig(**data.get("search", {}))
-            data["scorer"] = ScorerConfig(**data.get("scorer", {}))
-            data["interval"] = tuple(data["interval"])
-            return cls(**data)
-        except (TypeError, KeyError) as error:
-            raise ValueError(f"tree config: {error}") from None
+        return yaml_dump_typed(self)
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data (the YAML's mapping), for comparing two configs."""
+        import yaml
+
+        return yaml.safe_load(self.to_yaml())
 
 
 def resolve_tree_config(
@@ -187,20 +194,22 @@ def resolve_tree_config(
     factor: str,
     depth: int,
     profile: str = "quick",
-    nuisance: bool | Mapping[str, tuple[float, float]] = False,
-    interval: tuple[float, float] | None = None,
+    nuisance: Union[bool, Mapping[str, tuple[float, float]]] = False,  # noqa: UP007
+    interval: Optional[tuple[float, float]] = None,  # noqa: UP045
     gap: float = 0.0,
     seed: int = 0,
     assignment: str = "auto",
-    n_iterations: int | None = None,
-    n_plans: int | None = None,
-    objects: int | None = None,
+    n_iterations: Optional[int] = None,  # noqa: UP045
+    n_plans: Optional[int] = None,  # noqa: UP045
+    objects: Optional[int] = None,  # noqa: UP045
     references: int = 10,
+    scene: Optional[SceneConfig] = None,  # noqa: UP045
 ) -> TreeConfig:
     """The config of a profile with optional overrides (the command line's options).
 
     nuisance: True for :func:`default_nuisance`, a mapping for explicit ranges, False
-    for none. Raises ValueError on any invalid value, naming it.
+    for none. scene: the scene (a copy is kept; default: the profile's). Raises
+    ValueError on any invalid value, naming it.
     """
     if profile not in PROFILES:
         _fail(f"profile {profile!r} is unknown; choose one of {', '.join(PROFILES)}")
@@ -221,4 +230,5 @@ def resolve_tree_config(
         interval=FACTOR_RANGES[factor] if interval is None else interval,
         nuisance=dict(nuisance or {}),
         objects=base.objects.fit[0] if objects is None else objects, references=references,
+        scene=base.scene if scene is None else copy.deepcopy(scene),
     )

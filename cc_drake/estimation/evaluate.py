@@ -87,7 +87,8 @@ def evaluate_tree(*, directory, cubes: int = 50, nuisance: bool = False,
         from cc_drake.estimation.baseline import require_sbi
 
         require_sbi()
-    engines = rollout_engines(workers=2) if engines is None else engines
+    if engines is None:
+        engines = rollout_engines(workers=2, config=tree.config.scene)
     ranges = (dict(tree.config.nuisance) or default_nuisance(tree.factor)) if nuisance else {}
     out = Path(directory) / ("evaluation_nuisance" if nuisance else "evaluation")
     out.mkdir(parents=True, exist_ok=True)

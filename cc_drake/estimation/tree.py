@@ -8,7 +8,7 @@ depth-k estimate, so one tree gives every depth 1..d.
 
 Folder layout (written by :func:`cc_drake.estimation.build_tree`)::
 
-    DIR/config.yaml                 the TreeConfig
+    DIR/config.yaml                 the TreeConfig (Drake's typed YAML)
     DIR/versions.json, build.json   software versions; budget and time (when complete)
     DIR/nodes/<id>/scenario.yaml    the node's scenario (Drake typed YAML)
     DIR/nodes/<id>/search/          CEM checkpoint.json and iterations.csv
@@ -40,8 +40,10 @@ from cc_drake.estimation.node import ROOT, Decision, NodeClassifier, child_id, n
 from cc_drake.experiment.files import read_json
 from cc_drake.experiment.manifest import check_manifest
 from cc_drake.factors import FACTOR_NAMES
+from cc_drake.typed_yaml import load_typed
 
-__all__ = ["NODE_FILES", "Estimate", "PlanTree", "TreeNode", "rollout_engines"]
+__all__ = ["NODE_FILES", "Estimate", "PlanTree", "TreeNode", "read_tree_config",
+           "rollout_engines", "scene_recorded"]
 
 NODE_FILES = ("plan.npy", "references.npy", "reference_factors.npy",
               "reference_labels.npy", "node.json")
@@ -49,7 +51,9 @@ NODE_FILES = ("plan.npy", "references.npy", "reference_factors.npy",
 
 
 def rollout_engines(*, backend: str = "threads", workers: int | None = None, config=None):
-    """The default simulator: ``factor_sets -> RolloutEngine`` (Drake).
+    """The default simulator: ``factor_sets -> RolloutEngine`` (Drake), every engine in the
+    scene ``config`` (a :class:`cc_drake.scene.SceneConfig`; a tree's is
+    ``TreeConfig.scene``).
 
     Anything with the same shape plugs in (see :mod:`cc_drake.estimation.synthetic`):
     a callable taking a list of :class:`cc_drake.Factors` and returning a context
@@ -139,7 +143,7 @@ class PlanTree:
     def leaf_intervals(self, depth: int | None = None) -> list[tuple[float, float]]:
         """The 2**depth intervals of a depth (default: the tree's), low to high."""
         depth = self.depth if depth is None else depth
-        intervals = [self.config.interval]
+        intervals = [tuple(self.config.interval)]
         for _ in range(depth):
             intervals = [split(i, half) for i in intervals for half in (0, 1)]
         return intervals
@@ -169,13 +173,14 @@ class PlanTree:
         """Estimate the factor of one cube (:class:`cc_drake.Factors`) by simulation.
 
         The cube's factor must lie in the root interval (ValueError otherwise, before
-        anything is simulated). engines: the simulator (default :func:`rollout_engines`).
-        assignment: the nodes' rule (default: the config's). Runs one episode per
-        decision on one engine built for the cube.
+        anything is simulated). engines: the simulator (default :func:`rollout_engines`
+        in the tree's scene). assignment: the nodes' rule (default: the config's). Runs
+        one episode per decision on one engine built for the cube.
         """
         assignment = self.config.assignment if assignment is None else assignment
         check_value(self.factor, getattr(factors, self.factor), self.config.interval)
-        engines = rollout_engines(backend="serial") if engines is None else engines
+        if engines is None:
+            engines = rollout_engines(backend="serial", config=self.config.scene)
         with engines([factors]) as engine:
             def decide(node: str) -> Decision:
                 result = engine.run(self.nodes[node].plan)[0]
@@ -216,26 +221,39 @@ def _make_scorer(config: TreeConfig):
 
 
 def read_tree_config(directory: Path) -> TreeConfig:
-    """The TreeConfig of a tree folder; FileNotFoundError / ValueError naming the file."""
+    """The TreeConfig of a tree folder; FileNotFoundError / ValueError naming the file.
+
+    A config.yaml written before trees recorded their scene loads with the default
+    scene (:func:`scene_recorded` tells them apart)."""
     path = Path(directory) / "config.yaml"
     if not Path(directory).is_dir():
         raise FileNotFoundError(f"tree folder {directory} does not exist")
     if not path.is_file():
         raise FileNotFoundError(f"tree folder {directory} has no config.yaml: not a tree "
                                 "built by `cc-drake estimate build`")
-    try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (yaml.YAMLError, UnicodeDecodeError) as error:
-        raise ValueError(f"{path} is corrupt: {error}") from None
+    data = _saved_data(path)
     if isinstance(data, dict) and "rq" in data and "factor" in data and "depth" not in data:
         raise ValueError(f"{directory} is a results folder of `cc-drake experiment` (its "
                          "config.yaml has rq, cem, scene, ...), not a plan-tree folder; give "
                          "a folder built by `cc-drake estimate build`")
     try:
-        if not isinstance(data, dict):
-            raise ValueError("not a mapping")
-        return TreeConfig.from_dict(data)
+        return load_typed(path.read_text(encoding="utf-8"), schema=TreeConfig)
     except ValueError as error:
+        raise ValueError(f"{path} is corrupt: {error}") from None
+
+
+def scene_recorded(directory: Path) -> bool:
+    """Whether a tree folder's config.yaml records the scene its tree was built in (one
+    written before trees recorded theirs does not)."""
+    data = _saved_data(Path(directory) / "config.yaml")
+    return isinstance(data, dict) and "scene" in data
+
+
+def _saved_data(path: Path) -> Any:
+    """A config.yaml as plain data; ValueError naming a corrupt file."""
+    try:
+        return yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (yaml.YAMLError, UnicodeDecodeError) as error:
         raise ValueError(f"{path} is corrupt: {error}") from None
 
 
