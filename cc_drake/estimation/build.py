@@ -30,7 +30,6 @@ are counted exactly: every CEM plan on every fit + eval object, plus the referen
 
 from __future__ import annotations
 
-import dataclasses
 import math
 import os
 import shutil
@@ -56,6 +55,7 @@ from cc_drake.experiment.files import write_json_atomic, write_npy_atomic, write
 from cc_drake.experiment.lock import FolderLock
 from cc_drake.experiment.manifest import check_manifest, remove_manifest, write_manifest
 from cc_drake.factors import FACTOR_NAMES
+from cc_drake.scoring import Scorer
 from cc_drake.typed_yaml import config_differences
 
 __all__ = ["build_tree", "node_episodes", "node_scenario"]
@@ -167,7 +167,7 @@ def _settle_nodes(config, out: Path, ids, stores, planner, *, quiet: bool) -> No
     search checkpoint)."""
     from cc_drake.estimation.tree import load_node
 
-    scorer = _scorer(config)
+    scorer = Scorer(config.scorer)
     for node in ids:
         folder = out / "nodes" / node
         if not (folder / "node.json").is_file() and not (folder / "manifest.json").exists():
@@ -225,7 +225,7 @@ def _build_node(config, node, interval, folder, store, planner, engines, on_row)
     scenario = node_scenario(config, node, interval)
     write_text_atomic(folder / "scenario.yaml", scenario_to_yaml(scenario))
     sets = sample_object_sets(scenario)
-    scorer = _scorer(config)
+    scorer = Scorer(config.scorer)
     start = time.perf_counter()
     with engines(sets.fit.factors + sets.eval.factors) as engine:
         objective = PlanObjective(engine=engine, scorer=scorer, fit_labels=sets.fit.labels,
@@ -270,12 +270,6 @@ def _build_node(config, node, interval, folder, store, planner, engines, on_row)
     })
     assert all((folder / name).is_file() for name in NODE_FILES)
     write_manifest(folder)
-
-
-def _scorer(config: TreeConfig):
-    from cc_drake.scoring import Scorer
-
-    return Scorer(**dataclasses.asdict(config.scorer))
 
 
 def _make_folder(out: Path) -> Path:

@@ -158,7 +158,7 @@ class NodeClassifier:
             self.rule_accuracy = {rule: float("nan") for rule in RULES}
             self.auto_rule = RULES[0]
             return
-        q = KMedoidsClustering(gamma=scorer.gamma).fit(prepared)
+        q = KMedoidsClustering(gamma=scorer.config.gamma).fit(prepared)
         self.cluster_to_group = map_clusters_to_groups(q.labels_, labels[usable])
         self.medoid_indices = np.flatnonzero(usable)[q.medoid_indices_]
         order = np.argsort(self.cluster_to_group)  # row g: the medoid of half g
@@ -186,7 +186,7 @@ class NodeClassifier:
         x = trajectories if prepared else self.scorer.prepare(trajectories)
         if self.degenerate is not None:
             return np.zeros((x.shape[0], 2))
-        gamma = self.scorer.gamma
+        gamma = self.scorer.config.gamma
         self_x = self_soft_dtw(x, gamma=gamma)
         if assignment != "nearest":
             to_medoids = soft_dtw_matrix(x, self.medoids, gamma=gamma)

@@ -25,7 +25,6 @@ estimates of the tree that was saved.
 
 from __future__ import annotations
 
-import dataclasses
 import os
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
@@ -40,6 +39,7 @@ from cc_drake.estimation.node import ROOT, Decision, NodeClassifier, child_id, n
 from cc_drake.experiment.files import read_json
 from cc_drake.experiment.manifest import check_manifest
 from cc_drake.factors import FACTOR_NAMES
+from cc_drake.scoring import Scorer
 from cc_drake.typed_yaml import load_typed
 
 __all__ = ["NODE_FILES", "Estimate", "PlanTree", "TreeNode", "read_tree_config",
@@ -209,15 +209,9 @@ class PlanTree:
             shown = "; ".join(f"nodes/{n}/{d}" for n, ds in damaged.items() for d in ds)
             raise ValueError(f"tree folder {directory} is damaged: {shown}; rerun the same "
                              "`cc-drake estimate build` command to rebuild what is damaged")
-        scorer = _make_scorer(config)
+        scorer = Scorer(config.scorer)
         nodes = {n: load_node(directory / "nodes" / n, n, scorer) for n in node_ids(config.depth)}
         return cls(config, nodes, directory=directory)
-
-
-def _make_scorer(config: TreeConfig):
-    from cc_drake.scoring import Scorer
-
-    return Scorer(**dataclasses.asdict(config.scorer))
 
 
 def read_tree_config(directory: Path) -> TreeConfig:

@@ -169,7 +169,7 @@ class ExperimentConfig:
         """A fresh :class:`cc_drake.scoring.Scorer` with these settings."""
         from cc_drake.scoring import Scorer
 
-        return Scorer.from_config(self.scorer)
+        return Scorer(self.scorer)
 
     def to_yaml(self) -> str:
         """The config as Drake's typed YAML (``config.yaml``); :func:`load_config` reads it."""

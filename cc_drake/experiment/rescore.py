@@ -53,9 +53,9 @@ def rescore_seed(seed_dir: str | Path, *, scene, backend: str = "threads",
     n_fit = len(sets.fit.factors)
     fit = rollout.trajectories[:n_fit]
     test = np.load(saved) if saved.is_file() else rollout.trajectories[n_fit:]
-    ours = Scorer.from_config(ScorerConfig()).score(fit, sets.fit.labels, test,
+    ours = Scorer().score(fit, sets.fit.labels, test,
                                                     sets.test.labels)
-    original = Scorer.from_config(ScorerConfig.original()).score(
+    original = Scorer(ScorerConfig.original()).score(
         fit, sets.fit.labels, test, sets.test.labels)
     reproduced = (abs(ours.f1 - scores["f1"]) <= TOLERANCE
                   and abs(ours.silhouette - scores["silhouette"]) <= TOLERANCE)

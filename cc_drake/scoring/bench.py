@@ -17,7 +17,7 @@ import time
 import numpy as np
 
 from cc_drake.episode import FRAME_PERIOD
-from cc_drake.scoring.config import DEFAULT_RESOLUTION
+from cc_drake.scoring.config import DEFAULT_RESOLUTION, ScorerConfig
 from cc_drake.scoring.divergence import DEFAULT_GAMMA, soft_dtw_matrix
 from cc_drake.scoring.scorer import Scorer
 
@@ -126,8 +126,8 @@ def run_scoring_bench(*, repeats: int = 5, seed: int = 0) -> dict:
     if repeats < 1:
         raise ValueError(f"repeats must be ≥ 1, got {repeats}")
     data = _draw(seed)
-    scorers = {"ours": Scorer(), "original": Scorer.original_recipe(kernels="tslearn"),
-               "original_ours": Scorer.original_recipe()}
+    scorers = {"ours": Scorer(), "original": Scorer(ScorerConfig.original(), kernels="tslearn"),
+               "original_ours": Scorer(ScorerConfig.original())}
     timings = {name: {"wall": [], "cpu": []} for name in scorers}
     results = {}
     with threadpool_limits(limits=1):
@@ -172,8 +172,8 @@ def run_scoring_bench(*, repeats: int = 5, seed: int = 0) -> dict:
 
 def _describe(scorer: Scorer) -> str:
     return (
-        f"{scorer.clustering}, γ={scorer.gamma:g} m², silhouette={scorer.silhouette}, "
-        f"k={scorer.silhouette_weight:g}"
+        f"{scorer.config.clustering}, γ={scorer.config.gamma:g} m², "
+        f"silhouette={scorer.config.silhouette}, k={scorer.config.silhouette_weight:g}"
     )
 
 
@@ -279,25 +279,26 @@ def run_gamma_study(
     for gamma in gammas:
         row = {"gamma": gamma}
         for name, variant in variants.items():
-            row[name] = _scores(Scorer(gamma=gamma), seeds, variant)
+            row[name] = _scores(Scorer(ScorerConfig(gamma=gamma)), seeds, variant)
         study["scores"].append(row)
     study["regime"] = _regime(gammas)
     for factor in downsamples:
         row = {"downsample": factor}
         for name, variant in variants.items():
-            row[name] = _scores(Scorer(downsample=factor), seeds, variant)
+            row[name] = _scores(Scorer(ScorerConfig(downsample=factor)), seeds, variant)
         study["downsample"].append(row)
     study["units"] = {
         "metres": _scores(Scorer(), seeds, {}),
         "millimetres": _scores(
-            Scorer(gamma=DEFAULT_GAMMA * 1e6, resolution=DEFAULT_RESOLUTION * 1e3), seeds, {},
-            scale=1e3,
+            Scorer(ScorerConfig(gamma=DEFAULT_GAMMA * 1e6, resolution=DEFAULT_RESOLUTION * 1e3)),
+            seeds, {}, scale=1e3,
         ),
     }
     study["original"] = {"seeds": len(original_seeds)}
     if len(original_seeds):
         for name, variant in variants.items():
-            study["original"][name] = _scores(Scorer.original_recipe(), original_seeds, variant)
+            study["original"][name] = _scores(Scorer(ScorerConfig.original()), original_seeds,
+                                              variant)
     return study
 
 

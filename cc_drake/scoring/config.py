@@ -12,12 +12,12 @@ from cc_drake.scoring.divergence import DEFAULT_GAMMA, ORIGINAL_GAMMA, _check_ga
 __all__ = ["DEFAULT_GAMMA", "DEFAULT_RESOLUTION", "ORIGINAL_GAMMA", "ScorerConfig"]
 
 DEFAULT_RESOLUTION = 1e-4
-"""Positions are rounded to 0.1 mm before scoring (see :class:`cc_drake.scoring.Scorer`)."""
+"""Positions are rounded to 0.1 mm before scoring (see :attr:`ScorerConfig.resolution`)."""
 
 
 @dataclasses.dataclass
 class ScorerConfig:
-    """How plans are scored: the arguments of :class:`cc_drake.scoring.Scorer`.
+    """How plans are scored: the config of :class:`cc_drake.scoring.Scorer` (``Scorer(config)``).
 
     Attributes:
         gamma: soft-DTW smoothing γ, m² (positions are in metres).
@@ -27,7 +27,12 @@ class ScorerConfig:
             original's, on DTW distances).
         silhouette_weight: k in R = C + k·S.
         downsample: average every ``downsample`` frames before scoring (1: none).
-        resolution: round positions to this many metres first (0: none).
+        resolution: round positions to this grid (m) first, like a tracker's resolution
+            (0: none). The default 0.1 mm matters: a simulated cube at rest sinks into its
+            compliant contact by a few micrometres that depend on its weight, so without
+            it a plan that never touches the cubes "separates" light from heavy by sinking
+            depth alone (C = 1, S = 0.95 seen); rounded, such cubes are identical and
+            score the worst result.
     """
 
     gamma: float = DEFAULT_GAMMA

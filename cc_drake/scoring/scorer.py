@@ -29,9 +29,8 @@ from cc_drake.scoring.clustering import (
     check_kernels,
     map_clusters_to_groups,
 )
-from cc_drake.scoring.config import DEFAULT_RESOLUTION, ScorerConfig
+from cc_drake.scoring.config import ScorerConfig
 from cc_drake.scoring.divergence import (
-    DEFAULT_GAMMA,
     divergence_from_soft_dtw,
     soft_dtw_matrix,
     soft_dtw_matrix_and_cross,
@@ -81,19 +80,12 @@ class _Degenerate(Exception):
 class Scorer:
     """Scores plans: ``score(fit_trajectories, fit_labels, eval_trajectories, eval_labels)``.
 
-    gamma: soft-DTW γ in m² (for trajectories in metres). clustering: "kmedoids" (fast,
-    default) or "tslearn" (the original's soft-DTW k-means, ~0.5 s). silhouette:
-    "divergence" (the soft-DTW divergence) or "dtw" (hard DTW, as the original).
-    silhouette_weight: k in R = C + k·S. downsample: average every `downsample`
-    consecutive frames before scoring (1: off). resolution: positions are rounded to
-    this grid (m) before scoring, like a tracker's resolution (0: off). The default
-    0.1 mm matters: a simulated cube at rest sinks into its compliant contact by a
-    few micrometres that depend on its weight, so without it a plan that never
-    touches the cubes "separates" light from heavy by sinking depth alone (C = 1,
-    S = 0.95 seen); rounded, such cubes are identical and score the worst result.
-    kernels: the soft-DTW kernels of the "tslearn" clustering, ``"cc_drake"`` (default,
-    ≈ 2× faster) or ``"tslearn"``; the scores are the same, so it is not part of
-    :class:`ScorerConfig`. ``degenerate_counts`` counts the degenerate results by
+    config: the :class:`~cc_drake.scoring.config.ScorerConfig` (default ``ScorerConfig()``:
+    k-medoids, γ 1e-2 m², the divergence silhouette, k 0.1, 0.1 mm rounding;
+    ``ScorerConfig.original()`` is the original's recipe); the scorer keeps a validated
+    copy as ``config``. kernels: the soft-DTW kernels of the "tslearn" clustering,
+    ``"cc_drake"`` (default, ≈ 2× faster) or ``"tslearn"``; the scores are the same, so it
+    is not part of the config. ``degenerate_counts`` counts the degenerate results by
     reason; ``n_scored`` counts all results. ``score`` may be called from several
     threads at once (the counters are locked).
 
@@ -107,27 +99,17 @@ class Scorer:
     (1.0, [0, 0, 0, 0, 0, 1, 1, 1, 1, 1], True, None)
     """
 
-    def __init__(
-        self,
-        *,
-        gamma: float = DEFAULT_GAMMA,
-        clustering: str = "kmedoids",
-        silhouette: str = "divergence",
-        silhouette_weight: float = 0.1,
-        downsample: int = 1,
-        resolution: float = DEFAULT_RESOLUTION,
-        kernels: str = "cc_drake",
-    ):
+    def __init__(self, config: ScorerConfig | None = None, *, kernels: str = "cc_drake"):
         check_kernels(kernels)
-        config = ScorerConfig(gamma=gamma, clustering=clustering, silhouette=silhouette,
-                              silhouette_weight=silhouette_weight, downsample=downsample,
-                              resolution=resolution)  # validates every argument
-        self.gamma = float(config.gamma)
-        self.clustering = config.clustering
-        self.silhouette = config.silhouette
-        self.silhouette_weight = float(config.silhouette_weight)
-        self.downsample = int(config.downsample)
-        self.resolution = float(config.resolution)
+        config = ScorerConfig() if config is None else config
+        if not isinstance(config, ScorerConfig):
+            raise ValueError(f"config must be a ScorerConfig, got {type(config).__name__}")
+        config.validate()
+        # A copy (a caller's later change to its config does not reach the scorer), with
+        # the numbers as the kernels take them.
+        self.config = dataclasses.replace(
+            config, gamma=float(config.gamma), silhouette_weight=float(config.silhouette_weight),
+            downsample=int(config.downsample), resolution=float(config.resolution))
         self.kernels = kernels
         self._count_lock = threading.Lock()
         self.degenerate_counts: dict[str, int] = dict.fromkeys(DEGENERATE_REASONS, 0)
@@ -141,17 +123,6 @@ class Scorer:
     def __setstate__(self, state: dict) -> None:
         self.__dict__.update(state)
         self._count_lock = threading.Lock()
-
-    @classmethod
-    def from_config(cls, config: ScorerConfig, *, kernels: str = "cc_drake") -> Scorer:
-        """The scorer of a :class:`~cc_drake.scoring.config.ScorerConfig`."""
-        return cls(**dataclasses.asdict(config), kernels=kernels)
-
-    @classmethod
-    def original_recipe(cls, *, silhouette_weight: float = 0.1, kernels: str = "cc_drake") -> Scorer:
-        """The original system's scoring: tslearn soft-DTW k-means, γ 0.5, DTW silhouette."""
-        return cls.from_config(ScorerConfig.original(silhouette_weight=silhouette_weight),
-                               kernels=kernels)
 
     def score(self, fit_trajectories, fit_labels, eval_trajectories, eval_labels) -> ScoreResult:
         """R for fit (N, T, d) + labels (N,) and evaluation (M, T, d) + labels (M,).
@@ -175,7 +146,7 @@ class Scorer:
             return ScoreResult(
                 f1=0.0,
                 silhouette=-1.0,
-                reward=-self.silhouette_weight,
+                reward=-self.config.silhouette_weight,
                 fit_assignment=_frozen(worst.fit_assignment, fit_z.size),
                 eval_assignment=_frozen(worst.eval_assignment, eval_z.size),
                 degenerate=worst.reason,
@@ -200,7 +171,7 @@ class Scorer:
         return ScoreResult(
             f1=c,
             silhouette=s,
-            reward=c + self.silhouette_weight * s,
+            reward=c + self.config.silhouette_weight * s,
             fit_assignment=_frozen(fit_groups, fit_z.size),
             eval_assignment=_frozen(eval_groups, eval_z.size),
         )
@@ -208,16 +179,17 @@ class Scorer:
     def _cluster(self, fit_x, eval_x):
         """Clusters (N,) of the fit set, (M,) of the evaluation set, and the evaluation
         set's sdtw matrix (M, M) when the silhouette needs it (else None)."""
-        if self.clustering == "tslearn":
+        gamma = self.config.gamma
+        if self.config.clustering == "tslearn":
             try:
-                q = TimeSeriesKMeansClustering(gamma=self.gamma, kernels=self.kernels).fit(fit_x)
+                q = TimeSeriesKMeansClustering(gamma=gamma, kernels=self.kernels).fit(fit_x)
             except ClusteringFailed as error:
                 raise _Degenerate(ONE_CLUSTER) from error
             eval_sdtw = None
-            if self.silhouette == "divergence":
-                eval_sdtw = soft_dtw_matrix(eval_x, gamma=self.gamma)
+            if self.config.silhouette == "divergence":
+                eval_sdtw = soft_dtw_matrix(eval_x, gamma=gamma)
             return q.labels_, q.predict(eval_x), eval_sdtw
-        fit_sdtw = soft_dtw_matrix(fit_x, gamma=self.gamma)
+        fit_sdtw = soft_dtw_matrix(fit_x, gamma=gamma)
         self_sdtw = np.diag(fit_sdtw).copy()
         divergence = divergence_from_soft_dtw(fit_sdtw, self_sdtw, self_sdtw)
         if not np.all(np.isfinite(divergence)):
@@ -226,8 +198,8 @@ class Scorer:
         np.fill_diagonal(divergence, 0.0)
         if not np.any(divergence > 0.0):
             raise _Degenerate(IDENTICAL)
-        q = KMedoidsClustering(gamma=self.gamma).fit_precomputed(fit_x, divergence, self_sdtw)
-        eval_sdtw, to_medoids = soft_dtw_matrix_and_cross(eval_x, q.medoids_, gamma=self.gamma)
+        q = KMedoidsClustering(gamma=gamma).fit_precomputed(fit_x, divergence, self_sdtw)
+        eval_sdtw, to_medoids = soft_dtw_matrix_and_cross(eval_x, q.medoids_, gamma=gamma)
         eval_self = np.diag(eval_sdtw).copy()
         eval_clusters = q.assign(
             divergence_from_soft_dtw(to_medoids, eval_self, q.medoid_self_sdtw_))
@@ -235,7 +207,7 @@ class Scorer:
 
     def _silhouette_distance(self, eval_x, eval_sdtw) -> np.ndarray:
         """(M, M) distances between evaluation trajectories: ≥ 0, zero diagonal."""
-        if self.silhouette == "dtw":
+        if self.config.silhouette == "dtw":
             from tslearn.metrics import cdist_dtw
 
             distance = cdist_dtw(eval_x)
@@ -252,13 +224,14 @@ class Scorer:
 
     def _prepared(self, x: np.ndarray) -> np.ndarray:
         """Rounded to the resolution grid, then downsampled."""
-        if self.resolution > 0.0:
-            x = np.round(x / self.resolution) * self.resolution
+        resolution = self.config.resolution
+        if resolution > 0.0:
+            x = np.round(x / resolution) * resolution
         return self._downsampled(x)
 
     def _downsampled(self, x: np.ndarray) -> np.ndarray:
         """Means of `downsample` consecutive frames (a short last block is dropped)."""
-        k = self.downsample
+        k = int(self.config.downsample)
         if k == 1:
             return x
         blocks = max(1, x.shape[1] // k)

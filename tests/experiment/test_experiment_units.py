@@ -122,15 +122,10 @@ def test_bad_configs_are_clear_errors(kwargs, message):
         resolve_config(**kwargs)
 
 
-def test_scorer_config_covers_every_scorer_argument():
-    import dataclasses
-    import inspect
-
-    arguments = inspect.signature(Scorer.__init__).parameters
-    # kernels picks how the same scores are computed (like the rollout backend): not config
-    assert {f.name for f in dataclasses.fields(ScorerConfig)} == set(arguments) - {"self", "kernels"}
-    for field in dataclasses.fields(ScorerConfig):  # the config's defaults are the scorer's
-        assert field.default == arguments[field.name].default, field.name
+def test_the_experiments_scorer_has_the_configs_settings():
+    config = resolve_config(rq="rq1", profile="paper")
+    scorer = config.make_scorer()
+    assert scorer.config == config.scorer and scorer.config is not config.scorer
 
 
 def test_derived_seeds_are_independent_per_cell_and_seed():
@@ -238,7 +233,7 @@ def test_objective_gives_a_failed_episode_the_worst_reward():
 @pytest.mark.parametrize("recipe", ["default", "original"])
 def test_objective_scores_a_batch_on_threads_as_one_after_another(recipe):
     labels = np.array([0, 0, 1, 1])
-    scorer = Scorer() if recipe == "default" else Scorer.original_recipe()
+    scorer = Scorer() if recipe == "default" else Scorer(ScorerConfig.original())
     plans = np.linspace(0.0, 1.0, 3 * 54).reshape(3, 6, 9)  # three different scores
     scores = {}
     for workers in (1, 2):

@@ -118,7 +118,7 @@ def test_failed_episode_in_the_batch_gives_the_worst_reward():
         observations, rewards, terminated, _, info = run_episode(env, np.zeros((6, 9), np.float32))
         failed = env.last_result.failed
     assert failed.tolist() == [False, False, False, False, True], "FLUNG_OUT no longer fails"
-    assert terminated and rewards[-1] == -scorer.silhouette_weight
+    assert terminated and rewards[-1] == -scorer.config.silhouette_weight
     assert (info["f1"], info["silhouette"], info["n_failed"]) == (0.0, -1.0, 1)
     assert info["degenerate"] == "failed episode"
     assert all(env.observation_space.contains(o) for o in observations)

@@ -11,6 +11,7 @@ from cc_drake.scoring import (
     DEFAULT_GAMMA,
     DEGENERATE_REASONS,
     Scorer,
+    ScorerConfig,
     ScoreResult,
     soft_dtw_divergence_matrix,
 )
@@ -39,7 +40,8 @@ def test_well_separated_groups_score_c_one_and_s_near_one(seed):
 
 def test_c_and_s_are_sklearns_f1_and_silhouette_of_the_assignment():
     fit_x, fit_z, eval_x, eval_z = _draw(0)
-    result = Scorer(silhouette_weight=0.3, resolution=0.0).score(fit_x, fit_z, eval_x, eval_z)
+    scorer = Scorer(ScorerConfig(silhouette_weight=0.3, resolution=0.0))
+    result = scorer.score(fit_x, fit_z, eval_x, eval_z)
     assert result.f1 == f1_score(eval_z, result.eval_assignment, pos_label=1)
     D = np.maximum(soft_dtw_divergence_matrix(eval_x, gamma=DEFAULT_GAMMA), 0.0)
     assert result.silhouette == pytest.approx(
@@ -50,7 +52,8 @@ def test_c_and_s_are_sklearns_f1_and_silhouette_of_the_assignment():
 @pytest.mark.slow  # ~5 s: tslearn compiles its DTW on first use
 def test_dtw_silhouette_is_the_originals_hard_dtw_silhouette():
     fit_x, fit_z, eval_x, eval_z = _draw(1)
-    result = Scorer(silhouette="dtw", resolution=0.0).score(fit_x, fit_z, eval_x, eval_z)
+    scorer = Scorer(ScorerConfig(silhouette="dtw", resolution=0.0))
+    result = scorer.score(fit_x, fit_z, eval_x, eval_z)
     expected = silhouette_score(cdist_dtw(eval_x), result.eval_assignment, metric="precomputed")
     assert result.silhouette == pytest.approx(expected, rel=1e-12)
 
@@ -93,9 +96,9 @@ def test_swapping_the_labels_swaps_the_assignment_and_the_positive_group():
 
 def test_downsampling_averages_frames_and_keeps_a_separable_score():
     fit_x, fit_z, eval_x, eval_z = _draw(4, every=1, **SEPARABLE)
-    result = Scorer(downsample=3).score(fit_x, fit_z, eval_x, eval_z)
+    result = Scorer(ScorerConfig(downsample=3)).score(fit_x, fit_z, eval_x, eval_z)
     assert result.f1 == 1.0 and result.silhouette > 0.9
-    assert Scorer(downsample=3)._downsampled(fit_x).shape == (12, 66, 3)
+    assert Scorer(ScorerConfig(downsample=3))._downsampled(fit_x).shape == (12, 66, 3)
 
 
 def test_result_is_frozen_and_its_arrays_read_only():
@@ -134,7 +137,7 @@ def test_failed_episodes_and_non_finite_values_give_the_worst_result(which, inde
         fit_x = _with(fit_x, index, value)
     else:
         eval_x = _with(eval_x, index, value)
-    scorer = Scorer(silhouette_weight=0.2)
+    scorer = Scorer(ScorerConfig(silhouette_weight=0.2))
     result = scorer.score(fit_x, fit_z, eval_x, eval_z)
     _assert_worst(result, reason, k=0.2)
     assert result.eval_assignment.tolist() == [-1] * 12
@@ -176,7 +179,7 @@ def test_the_worst_result_ranks_below_every_real_result():
 
 def test_tslearn_clustering_option_also_counts_degenerate_input():
     fit_x, fit_z, eval_x, eval_z = _draw(9)
-    scorer = Scorer(clustering="tslearn")
+    scorer = Scorer(ScorerConfig(clustering="tslearn"))
     result = scorer.score(fit_x, fit_z, _with(eval_x, (0,), np.nan), eval_z)
     _assert_worst(result, "failed episode")
 
@@ -217,19 +220,36 @@ def test_wrong_input_raises_value_error_naming_the_problem(change, message):
         ({"downsample": 0}, "downsample"),
         ({"downsample": 1.5}, "downsample"),
         ({"downsample": np.inf}, "downsample"),
-        ({"kernels": "numpy"}, "kernels"),
     ],
 )
 def test_bad_scorer_settings_raise(kwargs, message):
     with pytest.raises(ValueError, match=message):
-        Scorer(**kwargs)
+        Scorer(ScorerConfig(**kwargs))
+    config = ScorerConfig()  # a config changed after construction is checked too
+    for name, value in kwargs.items():
+        setattr(config, name, value)
+    with pytest.raises(ValueError, match=message):
+        Scorer(config)
 
 
-def test_original_recipe_settings():
-    scorer = Scorer.original_recipe()
-    assert (scorer.gamma, scorer.clustering, scorer.silhouette) == (0.5, "tslearn", "dtw")
-    assert scorer.silhouette_weight == 0.1
-    assert Scorer.original_recipe(kernels="tslearn").kernels == "tslearn"
+def test_the_kernels_are_checked_and_the_config_is_a_scorer_config():
+    with pytest.raises(ValueError, match="kernels"):
+        Scorer(kernels="numpy")
+    with pytest.raises(ValueError, match="config must be a ScorerConfig, got dict"):
+        Scorer({"gamma": 0.5})
+
+
+def test_the_scorer_keeps_a_copy_of_its_config():
+    config = ScorerConfig.original()
+    scorer = Scorer(config, kernels="tslearn")
+    assert scorer.config == config and scorer.config is not config
+    assert (scorer.config.gamma, scorer.config.clustering, scorer.config.silhouette) == (
+        0.5, "tslearn", "dtw")
+    assert scorer.kernels == "tslearn"
+    config.gamma = 0.1
+    assert scorer.config.gamma == 0.5
+    assert Scorer().config == ScorerConfig()
+    assert isinstance(Scorer(ScorerConfig(gamma=1)).config.gamma, float)
 
 
 def test_a_scorer_pickles_with_its_counts():
@@ -254,10 +274,10 @@ def test_micrometre_differences_below_the_resolution_do_not_separate():
     result = scorer.score(resting[::2], labels[::2], resting[1::2], labels[1::2])
     assert result.degenerate is not None and result.reward == pytest.approx(-0.1)
     # Without the resolution the sinking depth alone separates the groups.
-    raw = Scorer(resolution=0.0).score(resting[::2], labels[::2], resting[1::2], labels[1::2])
+    raw = Scorer(ScorerConfig(resolution=0.0)).score(resting[::2], labels[::2], resting[1::2], labels[1::2])
     assert raw.f1 == 1.0
 
 
 def test_resolution_must_be_non_negative():
     with pytest.raises(ValueError, match="resolution"):
-        Scorer(resolution=-1e-4)
+        Scorer(ScorerConfig(resolution=-1e-4))
