@@ -39,7 +39,6 @@ from __future__ import annotations
 import dataclasses
 import importlib.util
 import multiprocessing
-import os
 import warnings
 from concurrent.futures import ThreadPoolExecutor
 
@@ -50,6 +49,9 @@ from cc_drake.factors import Factors
 from cc_drake.rollout_workers import LocalWorker, ProcessWorker, WorkerDied
 
 BACKENDS = ("serial", "threads", "processes", "ray")
+DEFAULT_WORKERS = 2
+"""Rollout workers when none are given (the "serial" backend has 1): the engine, the
+command line and the experiment runner share it (:func:`check_backend`)."""
 MAX_DEATHS_IN_A_ROW = 3
 """Deaths of one worker, with no good call in between, before the engine gives up."""
 
@@ -129,19 +131,36 @@ def _validate_factor_sets(factor_sets) -> tuple[Factors, ...]:
     return factor_sets
 
 
-def _validate_backend(backend: str, workers: int | None) -> int:
+def check_backend(backend: str, workers: int | None = None) -> int:
+    """The worker count of ``backend`` with ``workers`` (default :data:`DEFAULT_WORKERS`,
+    1 for "serial"); ValueError naming what is wrong, before anything is built.
+
+    For "ray": Ray must be installed, and the cluster (a local Ray is started unless
+    one runs) must have a CPU for every worker.
+
+    >>> check_backend("threads"), check_backend("serial"), check_backend("processes", 3)
+    (2, 1, 3)
+    >>> check_backend("gpu")
+    Traceback (most recent call last):
+    ...
+    ValueError: backend 'gpu' is unknown; choose one of serial, threads, processes, ray
+    """
     if backend not in BACKENDS:
-        raise ValueError(f"backend: {backend!r} is unknown; choose one of {list(BACKENDS)}")
+        raise ValueError(f"backend {backend!r} is unknown; choose one of {', '.join(BACKENDS)}")
     if backend == "ray" and importlib.util.find_spec("ray") is None:
         from cc_drake.distributed import RAY_MISSING
 
         raise ValueError(f"backend 'ray': {RAY_MISSING}")
     if workers is None:
-        return 1 if backend == "serial" else max(1, os.cpu_count() or 1)
+        workers = 1 if backend == "serial" else DEFAULT_WORKERS
     if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
-        raise ValueError(f"workers: {workers!r} is invalid: must be an integer >= 1")
+        raise ValueError(f"workers {workers!r} is invalid: must be an integer >= 1")
     if backend == "serial" and workers != 1:
-        raise ValueError(f"workers: {workers} is invalid for the serial backend: must be 1")
+        raise ValueError(f"workers {workers} is invalid for the serial backend: must be 1")
+    if backend == "ray":
+        from cc_drake.distributed.actors import check_ray_capacity
+
+        check_ray_capacity(workers)
     return workers
 
 
@@ -151,7 +170,8 @@ class RolloutEngine:
     Args:
         factor_sets: the N variations (``cc_drake.Factors``), in result order.
         backend: ``"serial"``, ``"threads"``, ``"processes"`` or ``"ray"``.
-        workers: number of workers (default: 1 for serial, else the CPU count).
+        workers: number of workers (default :data:`DEFAULT_WORKERS`; 1 for serial); at
+            most one per variation is started.
         config: a :class:`cc_drake.scene.SceneConfig`, or ``None`` for defaults.
 
     Use as a context manager (or call :meth:`close`) so worker processes end.
@@ -161,14 +181,10 @@ class RolloutEngine:
                  config=None):
         self.factor_sets = _validate_factor_sets(factor_sets)
         self.backend = backend
-        self.workers = min(_validate_backend(backend, workers), len(self.factor_sets))
+        self.workers = min(check_backend(backend, workers), len(self.factor_sets))
         self._config = config
         self._owner = [i % self.workers for i in range(len(self.factor_sets))]
         self._context = multiprocessing.get_context("spawn") if backend == "processes" else None
-        if backend == "ray":
-            from cc_drake.distributed.actors import check_ray_capacity
-
-            check_ray_capacity(self.workers)
         self._workers = [self._NewWorker(w) for w in range(self.workers)]
         self._deaths = [0] * self.workers
         self._replay = [False] * self.workers
@@ -344,6 +360,5 @@ def simulate(plan, factor_sets, *, backend: str = "serial", workers: int | None 
             "(use RolloutEngine.run for batches)"
         )
     factor_sets = _validate_factor_sets(factor_sets)
-    _validate_backend(backend, workers)
     with RolloutEngine(factor_sets, backend=backend, workers=workers, config=config) as engine:
         return engine.run(plans)[0]

@@ -92,10 +92,10 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
 def _engines(args, scene):
     """The rollout engines of the options, in ``scene`` (the tree's)."""
     from cc_drake.estimation import rollout_engines
-    from cc_drake.experiment.runner import _check_execution
+    from cc_drake.rollout import check_backend
 
     return rollout_engines(backend=args.backend,
-                           workers=_check_execution(args.backend, args.workers), config=scene)
+                           workers=check_backend(args.backend, args.workers), config=scene)
 
 
 def run_build(args: argparse.Namespace) -> int:

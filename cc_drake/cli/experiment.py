@@ -88,12 +88,15 @@ def add_options(parser: argparse.ArgumentParser) -> None:
 
 
 def add_execution_options(parser: argparse.ArgumentParser, *, quiet_help: str) -> None:
-    """--backend, --workers, --quiet: how the rollout engine runs (also for estimate)."""
+    """--backend, --workers, --quiet: how the rollout engine runs (also for estimate,
+    identify and paper; checked by :func:`cc_drake.rollout.check_backend`)."""
+    from cc_drake.rollout import DEFAULT_WORKERS
+
     parser.add_argument("--backend", default="threads",
                         help="rollout backend: threads (default), processes, serial or ray "
                         "(Ray actors, one CPU each, on a local Ray started for the run)")
     parser.add_argument("--workers", type=int, default=None,
-                        help="rollout workers (default 2; 1 for serial)")
+                        help=f"rollout workers (default {DEFAULT_WORKERS}; 1 for serial)")
     parser.add_argument("--quiet", action="store_true", help=quiet_help)
 
 

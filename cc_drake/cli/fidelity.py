@@ -30,6 +30,8 @@ def _Indices(text: str | None, name: str):
 
 
 def add_parser(subparsers) -> None:
+    from cc_drake.rollout import DEFAULT_WORKERS
+
     parser = subparsers.add_parser(
         "fidelity",
         help="compare our scene with a recording of the original, frame by frame",
@@ -50,7 +52,8 @@ def add_parser(subparsers) -> None:
     parser.add_argument("--plans", default=None, help="plan indices to run, e.g. 0,1,2")
     parser.add_argument("--backend", choices=("serial", "threads", "processes"),
                         default="processes")
-    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--workers", type=int, default=None,
+                        help=f"rollout workers (default {DEFAULT_WORKERS}; 1 for serial)")
     parser.add_argument("--plot-plans", type=int, default=3,
                         help="plans per factor set in the plots (0: no plots)")
     parser.add_argument("--config", type=Path, default=None, dest="config_file",
@@ -70,9 +73,9 @@ def add_parser(subparsers) -> None:
 def run(args: argparse.Namespace) -> int:
     from cc_drake.experiment.lock import FolderLock
     from cc_drake.fidelity import format_fidelity, run_fidelity
+    from cc_drake.rollout import check_backend
 
-    if args.workers < 1:
-        raise ValueError(f"--workers must be >= 1, got {args.workers}")
+    workers = check_backend(args.backend, args.workers)
     if args.plot_plans < 0:
         raise ValueError(f"--plot-plans must be >= 0, got {args.plot_plans}")
     recording = _Recording(args)  # every problem named before any simulation
@@ -86,7 +89,6 @@ def run(args: argparse.Namespace) -> int:
 
         config = config if config is not None else SceneConfig()
         config.link_drag = args.link_drag
-    workers = 1 if args.backend == "serial" else args.workers
     try:
         args.out.mkdir(parents=True, exist_ok=True)
     except OSError as error:

@@ -89,11 +89,11 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
 
 
 def _engines(args):
-    from cc_drake.experiment.runner import _check_execution
     from cc_drake.identify import default_engines
+    from cc_drake.rollout import check_backend
 
     return default_engines(backend=args.backend,
-                           workers=_check_execution(args.backend, args.workers))
+                           workers=check_backend(args.backend, args.workers))
 
 
 def run_build(args: argparse.Namespace) -> int:

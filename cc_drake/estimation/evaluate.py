@@ -88,7 +88,7 @@ def evaluate_tree(*, directory, cubes: int = 50, nuisance: bool = False,
 
         require_sbi()
     if engines is None:
-        engines = rollout_engines(workers=2, config=tree.config.scene)
+        engines = rollout_engines(config=tree.config.scene)
     ranges = (dict(tree.config.nuisance) or default_nuisance(tree.factor)) if nuisance else {}
     out = Path(directory) / ("evaluation_nuisance" if nuisance else "evaluation")
     out.mkdir(parents=True, exist_ok=True)

@@ -84,7 +84,6 @@ from cc_drake.experiment.seeds import (
 
 __all__ = ["ExperimentReport", "WorkItem", "run_experiment", "work_items"]
 
-BACKENDS = ("serial", "threads", "processes", "ray")
 SELECTION_KEYS = ("rq", "factor", "levels", "chains", "seed", "seeds")
 
 
@@ -134,7 +133,8 @@ def run_experiment(
     """Run (or resume) an experiment into the folder ``out``.
 
     backend, workers: how the rollout engine runs (results do not depend on them);
-    workers defaults to 2 (1 for "serial"; ``cpus_per_cell`` with the ray executor).
+    workers defaults to :data:`cc_drake.rollout.DEFAULT_WORKERS` (1 for "serial";
+    ``cpus_per_cell`` with the ray executor).
     quiet: no progress bars or messages. executor: "local" (the cells one after another
     here) or "ray" (cells x seeds as Ray tasks of ``cpus_per_cell`` CPUs, default 1, on
     the cluster at ``address`` or a local Ray; see :mod:`cc_drake.experiment.executor`).
@@ -144,12 +144,13 @@ def run_experiment(
     any simulation on bad input.
     """
     from cc_drake.experiment.executor import make_executor
+    from cc_drake.rollout import check_backend
 
     runner = make_executor(executor, address=address, cpus_per_cell=cpus_per_cell,
                            backend=backend, quiet=quiet)
     if executor == "ray" and workers is None and backend != "serial":
         workers = runner.cpus_per_cell
-    workers = _check_execution(backend, workers)
+    workers = check_backend(backend, workers)
     planner = make_planner(config)
     out = _make_folder(Path(out))
     with FolderLock(out):
@@ -221,22 +222,6 @@ def work_items(config: ExperimentConfig, out: Path) -> list[WorkItem]:
             directory = out / "cells" / cell_folder_name(scenario.name) / f"seed_{seed}"
             items.append(WorkItem(scenario, seed, objects_seed, planner_seed, directory))
     return items
-
-
-def _check_execution(backend: str, workers: int | None) -> int:
-    if backend not in BACKENDS:
-        raise ValueError(f"backend {backend!r} is unknown; choose one of {', '.join(BACKENDS)}")
-    if workers is None:
-        workers = 1 if backend == "serial" else 2
-    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
-        raise ValueError(f"workers {workers!r} is invalid: must be an integer >= 1")
-    if backend == "serial" and workers != 1:
-        raise ValueError(f"workers {workers} is invalid for the serial backend: must be 1")
-    if backend == "ray":
-        from cc_drake.distributed.actors import check_ray_capacity
-
-        check_ray_capacity(workers)  # starts a local Ray unless one runs
-    return workers
 
 
 def _make_folder(out: Path) -> Path:

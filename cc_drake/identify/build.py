@@ -44,7 +44,7 @@ SAMPLES = 1000
 """Posterior draws per cube: the mean and the quantiles are read from them."""
 
 
-def default_engines(*, backend: str = "threads", workers: int = 2):
+def default_engines(*, backend: str = "threads", workers: int | None = None):
     """Drake's rollout engine as ``factor_sets -> engine`` (the estimation package's)."""
     from cc_drake.estimation import rollout_engines
 
