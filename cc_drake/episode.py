@@ -4,7 +4,8 @@ A plan has ``HORIZON = 6`` knots of ``ACTION_DIM = 9`` actions in [-1, 1]
 (3 fingers x [upper, middle, lower]); knot k is held for ``FRAMES_PER_KNOT = 33``
 frames of ``FRAME_PERIOD = 4 ms``; an action a maps to the joint target
 ``q* = low + (a + 1) / 2 * (high - low)``. The logged cube state has the layout
-of the plant's free-body state, named by the ``CUBE_*`` slices below.
+of the plant's free-body state, named by the ``CUBE_*`` slices below. The cube starts
+at rest, upright, its centre at :func:`start_height`.
 """
 
 from __future__ import annotations
@@ -29,6 +30,22 @@ JOINT_HIGH = np.tile([1.0, 1.57, 3.0], 3)
 """Joint target for action +1, rad, in actuator order."""
 START_POSITIONS = np.tile([0.0, np.pi / 4, -np.pi / 4], 3)
 """The robot's start pose q0, rad, in actuator order."""
+START_HEIGHT = 0.0325
+"""Height (m) of the cube's centre at the start. The original starts every cube where
+CausalWorld's default 0.065 m cube rests, whatever its size: a smaller cube drops
+onto the table (0.05 m: 7.5 mm, ~40 ms); see :func:`start_height` for larger ones."""
+
+
+def start_height(size: float) -> float:
+    """The cube centre's start height (m): the original's 0.0325 m, or ``size / 2``.
+
+    A cube larger than the default would start inside the table there; Bullet pushes
+    it out over ~150 ms, a stiff Drake contact in one step, so it starts resting.
+
+    >>> start_height(0.05), start_height(0.1)
+    (0.0325, 0.05)
+    """
+    return max(START_HEIGHT, size / 2.0)
 
 
 def validate_plan(plan, *, name: str = "plan") -> np.ndarray:

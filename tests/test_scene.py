@@ -8,9 +8,9 @@ import pytest
 from pydrake.multibody.plant import MultibodyPlantConfig
 
 from cc_drake import Factors
-from cc_drake.episode import CUBE_STATE_SIZE
+from cc_drake.episode import CUBE_STATE_SIZE, start_height
 from cc_drake.rollout import RolloutEngine
-from cc_drake.scene import SceneConfig, Variation, cube_model_text, start_height
+from cc_drake.scene import SceneConfig, Variation, cube_model_text
 from cc_drake.scene.friction import bullet_lateral_pairs, drake_coefficients, drake_pair
 
 CASES = {

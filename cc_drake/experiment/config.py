@@ -52,6 +52,7 @@ import numpy as np
 from cc_drake.checks import is_int
 from cc_drake.planners.cem_config import CEMConfig
 from cc_drake.planners.ppo_config import PPOConfig
+from cc_drake.scenarios.families import RESEARCH_QUESTIONS
 from cc_drake.scenarios.model import ObjectCounts
 from cc_drake.scene.config import SceneConfig, check_plant_config
 from cc_drake.scoring.config import ScorerConfig
@@ -73,7 +74,6 @@ PLANNER_SECTIONS: dict[str, str] = {"cem": "cem", "ppo": "ppo", "random": "cem",
                                     "ppo-frozen": "ppo"}
 """The config section each planner reads: the controls share their planner's settings
 (random search: CEM's budget; PPO without updates: all of PPO's)."""
-RESEARCH_QUESTIONS: tuple[str, ...] = ("rq1", "rq2", "rq3", "rq4", "rq5")
 PROFILES: tuple[str, ...] = ("quick", "default", "paper")
 """The profiles, in the order the help lists them: one ``profiles/<name>.yaml`` each."""
 

@@ -35,8 +35,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from cc_drake.experiment.config import PLANNERS, RESEARCH_QUESTIONS, ExperimentConfig
+from cc_drake.experiment.config import PLANNERS, ExperimentConfig
 from cc_drake.experiment.results import cell_folder_name
+from cc_drake.scenarios import RESEARCH_QUESTIONS
 
 __all__ = ["DEFAULT_EPISODE_SECONDS", "Part", "Price", "plan_programme", "price"]
 

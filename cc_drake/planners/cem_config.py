@@ -10,6 +10,7 @@ import math
 from typing import Any
 
 from cc_drake.checks import is_int
+from cc_drake.episode import ACTION_DIM, HORIZON
 
 __all__ = ["SAMPLERS", "CEMConfig"]
 
@@ -44,8 +45,8 @@ class CEMConfig:
     smoothing: float = 0.7
     init_std: float = 0.5
     min_std: float = 0.1
-    horizon: int = 6
-    action_dim: int = 9
+    horizon: int = HORIZON
+    action_dim: int = ACTION_DIM
     seed: int = 0
 
     def __post_init__(self) -> None:

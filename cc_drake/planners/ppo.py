@@ -44,7 +44,8 @@ import numpy as np
 from stable_baselines3 import PPO
 from stable_baselines3.common.callbacks import BaseCallback
 
-from cc_drake.planners.ppo_config import HORIZON, PPO_PRESETS, PPOConfig, ppo_preset
+from cc_drake.episode import HORIZON
+from cc_drake.planners.ppo_config import PPO_PRESETS, PPOConfig, ppo_preset
 from cc_drake.rl.env import OBSERVATIONS
 
 __all__ = [

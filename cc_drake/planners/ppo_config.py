@@ -23,11 +23,10 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from cc_drake.checks import is_int, is_number
+from cc_drake.episode import HORIZON
 
 __all__ = ["OBSERVATIONS", "PPO_PRESETS", "REPORTS", "PPOConfig", "ppo_preset"]
 
-HORIZON = 6
-"""Knots per episode (docs/design.md#episode); not imported from cc_drake.episode, to keep this plain."""
 OBSERVATIONS = ("batch", "knot")
 """What the policy sees (:class:`cc_drake.rl.CausalCuriosityEnv`): the batch's cube
 statistics and the knot (36 numbers), or the knot only (7: an open-loop policy)."""

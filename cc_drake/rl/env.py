@@ -111,9 +111,12 @@ def cube_features(cube_states: np.ndarray, start_positions: np.ndarray) -> np.nd
 
     Args:
         cube_states: (n, 13) [quaternion wxyz, p_WC (m), w_WC (rad/s), v_WC (m/s)].
-        start_positions: (n, 3) p_WC at the start of the episode (m).
+        start_positions: (n, 3) the p_WC displacements are measured from (m): the env
+            gives the cube's centre resting on the table, ``size / 2`` high (not its start
+            height, :func:`cc_drake.episode.start_height`, from which a cube smaller than
+            the default drops).
     Returns:
-        (n, 7): displacement from the start (dm), yaw and tilt (rad), linear
+        (n, 7): displacement from ``start_positions`` (dm), yaw and tilt (rad), linear
         speed (m/s), angular speed (10 rad/s).
     """
     yaw, tilt = _quaternion_angles(cube_states[:, CUBE_QUATERNION])

@@ -11,7 +11,7 @@
 """
 
 from cc_drake.scene.config import SceneConfig, default_plant_config
-from cc_drake.scene.diagram import CubeScene, add_cube_scene, cube_model_text, start_height
+from cc_drake.scene.diagram import CubeScene, add_cube_scene, cube_model_text
 from cc_drake.scene.variation import ARENA_RADIUS, Episode, Variation, _CheckCube  # noqa: F401
 
 __all__ = [
@@ -23,5 +23,4 @@ __all__ = [
     "add_cube_scene",
     "cube_model_text",
     "default_plant_config",
-    "start_height",
 ]

@@ -68,7 +68,7 @@ from pydrake.multibody.tree import SpatialInertia
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import Adder
 
-from cc_drake.episode import FRAME_PERIOD, START_POSITIONS
+from cc_drake.episode import FRAME_PERIOD, START_POSITIONS, start_height
 from cc_drake.factors import Factors
 from cc_drake.models import STAGE_URL, TRIFINGER_URL, configure_parser, model_path
 from cc_drake.scene.config import SceneConfig
@@ -78,11 +78,6 @@ from cc_drake.systems.spinning_friction import SpinningFriction
 from cc_drake.systems.table_spinning_friction import MakeTableSpinningFriction
 from cc_drake.systems.torque_hold import TorqueHold
 from cc_drake.systems.torque_law import MakeFingerTorqueLaw, TorqueLawGains
-
-START_HEIGHT = 0.0325
-"""Height (m) of the cube's centre at the start. The original starts every cube where
-CausalWorld's default 0.065 m cube rests, whatever its size: a smaller cube drops
-onto the table (0.05 m: 7.5 mm, ~40 ms); see :func:`start_height` for larger ones."""
 
 CUBE_SPHERE_RADIUS = 0.001
 """Radius (m) of the contact spheres of ``SceneConfig(cube_contact="spheres")``."""
@@ -107,18 +102,6 @@ def resting_sink(weight: float, stiffness: float) -> float:
     if alone <= CUBE_FACE_PROUD:
         return alone
     return (weight + 4.0 * stiffness * CUBE_FACE_PROUD) / (5.0 * stiffness)
-
-
-def start_height(size: float) -> float:
-    """The cube centre's start height (m): the original's 0.0325 m, or ``size / 2``.
-
-    A cube larger than the default would start inside the table there; Bullet pushes
-    it out over ~150 ms, a stiff Drake contact in one step, so it starts resting.
-
-    >>> start_height(0.05), start_height(0.1)
-    (0.0325, 0.05)
-    """
-    return max(START_HEIGHT, size / 2.0)
 
 
 def cube_model_text(*, size: float, mass: float | None = None,
@@ -405,7 +388,7 @@ class CubeScene:
                               spinning_friction=self.factors.spinning_friction)
 
     def StartHeight(self) -> float:
-        """The cube centre's start height (m): :func:`start_height`, raised by the face
+        """The cube centre's start height (m): :func:`cc_drake.episode.start_height`, raised by the face
         spheres' ``CUBE_FACE_PROUD`` when the cube rests on them (its resting height)."""
         proud = CUBE_FACE_PROUD if self.config.cube_contact == "spheres" else 0.0
         return start_height(self.factors.size) + proud

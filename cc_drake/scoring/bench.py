@@ -16,7 +16,7 @@ import time
 
 import numpy as np
 
-from cc_drake.episode import FRAME_PERIOD
+from cc_drake.episode import FRAME_PERIOD, START_HEIGHT
 from cc_drake.scoring.config import DEFAULT_RESOLUTION, ScorerConfig
 from cc_drake.scoring.divergence import DEFAULT_GAMMA, soft_dtw_matrix
 from cc_drake.scoring.scorer import Scorer
@@ -30,7 +30,7 @@ __all__ = [
     "synthetic_trajectories",
 ]
 
-CUBE_START = np.array([0.0, 0.0, 0.0325])  # m, cube centre resting on the table
+CUBE_START = np.array([0.0, 0.0, START_HEIGHT])  # m, the default cube's centre on the table
 STUDY_GAMMAS = (1e-6, 1e-5, 1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.5)
 STUDY_DOWNSAMPLES = (1, 2, 3, 6)
 STUDY_VARIANTS = {

@@ -212,7 +212,7 @@ def _Frames(rollout, factors) -> tuple[np.ndarray, np.ndarray]:
     robot = np.concatenate(
         [np.tile(START_POSITIONS, (count, 1, 1)), rollout.robot_states[:, :, :9]], axis=1
     )
-    from cc_drake.scene import start_height
+    from cc_drake.episode import start_height
 
     cube_start = np.array([[1.0, 0, 0, 0, 0, 0, start_height(f.size)] for f in factors])[:, None]
     cube = np.concatenate([cube_start, rollout.cube_states[:, :, :7]], axis=1)

@@ -10,8 +10,8 @@ from pydrake.systems.primitives import ConstantVectorSource
 from pydrake.visualization import AddDefaultVisualization
 
 from cc_drake import Factors
-from cc_drake.episode import START_POSITIONS
-from cc_drake.scene import SceneConfig, add_cube_scene, start_height
+from cc_drake.episode import START_POSITIONS, start_height
+from cc_drake.scene import SceneConfig, add_cube_scene
 from cc_drake.scene.diagram import CUBE_FACE_PROUD
 from cc_drake.scene.friction import spinning_pairs
 
