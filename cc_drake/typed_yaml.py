@@ -7,8 +7,9 @@ key of the text against the schema before Drake's ``yaml_load_typed`` sets the f
 an unknown key or a value of the wrong type is named (``scene.plant.time_step: expected a
 number, got 'fast'``) rather than reported by Drake deep inside, then runs the config's
 own ``validate()``. A profile is such a text shipped as package data
-(``<package>/profiles/<name>.yaml``, :func:`load_profile`). :func:`config_differences` names what differs between two configs
-(their plain-data dicts), as a resumed run reports a folder holding another config.
+(``<package>/profiles/<name>.yaml``, :func:`load_profile`). :func:`config_differences`
+names what differs between two configs (their plain-data dicts), as a resumed run
+reports a folder holding another config.
 
 >>> import dataclasses
 >>> @dataclasses.dataclass
@@ -137,7 +138,8 @@ def _check_value(value: Any, kind, name: str) -> None:
         raise ValueError(f"{name}: expected {what}, got {value!r}")
 
 
-def config_differences(old: Mapping[str, Any], new: Mapping[str, Any], prefix: str = "") -> list[str]:
+def config_differences(old: Mapping[str, Any], new: Mapping[str, Any],
+                       prefix: str = "") -> list[str]:
     """``"key: old (folder) vs new (now)"`` for every leaf where two config dicts differ
     (a key only one has: ``'<missing>'`` on the other side)."""
     out = []

@@ -106,9 +106,9 @@ def build_tree(
     """Build (or resume) a tree into ``out``; returns the loaded :class:`PlanTree`.
 
     engines: the simulator, ``factor_sets -> engine`` (default: Drake's rollout engine in
-    ``config.scene``, threads, its default workers). callback(node_id, IterationRow) after every
-    CEM iteration. Raises ValueError / PermissionError before any simulation for a
-    folder holding another tree (the scene included) or one that is not writable.
+    ``config.scene``, threads, its default workers). callback(node_id, IterationRow)
+    after every CEM iteration. Raises ValueError / PermissionError before any simulation
+    for a folder holding another tree (the scene included) or one that is not writable.
     """
     engines = rollout_engines(config=config.scene) if engines is None else engines
     out = _make_folder(Path(out))

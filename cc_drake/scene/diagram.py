@@ -388,8 +388,9 @@ class CubeScene:
                               spinning_friction=self.factors.spinning_friction)
 
     def StartHeight(self) -> float:
-        """The cube centre's start height (m): :func:`cc_drake.episode.start_height`, raised by the face
-        spheres' ``CUBE_FACE_PROUD`` when the cube rests on them (its resting height)."""
+        """The cube centre's start height (m): :func:`cc_drake.episode.start_height`,
+        raised by the face spheres' ``CUBE_FACE_PROUD`` when the cube rests on them (its
+        resting height)."""
         proud = CUBE_FACE_PROUD if self.config.cube_contact == "spheres" else 0.0
         return start_height(self.factors.size) + proud
 
