@@ -10,6 +10,7 @@ import time
 
 import numpy as np
 
+from cc_drake.scoring.config import ScorerConfig
 from cc_drake.scoring.scorer import Scorer
 from cc_drake.scoring.synthetic import draw_fit_and_eval
 
@@ -40,8 +41,8 @@ def run_scoring_bench(*, repeats: int = 5, seed: int = 0) -> dict:
     if repeats < 1:
         raise ValueError(f"repeats must be ≥ 1, got {repeats}")
     data = draw_fit_and_eval(seed)
-    scorers = {"ours": Scorer(), "original": Scorer.original_recipe(kernels="tslearn"),
-               "original_ours": Scorer.original_recipe()}
+    scorers = {"ours": Scorer(), "original": Scorer(ScorerConfig.original(), kernels="tslearn"),
+               "original_ours": Scorer(ScorerConfig.original())}
     timings = {name: {"wall": [], "cpu": []} for name in scorers}
     results = {}
     with threadpool_limits(limits=1):
@@ -86,8 +87,8 @@ def run_scoring_bench(*, repeats: int = 5, seed: int = 0) -> dict:
 
 def _describe(scorer: Scorer) -> str:
     return (
-        f"{scorer.clustering}, γ={scorer.gamma:g} m², silhouette={scorer.silhouette}, "
-        f"k={scorer.silhouette_weight:g}"
+        f"{scorer.config.clustering}, γ={scorer.config.gamma:g} m², "
+        f"silhouette={scorer.config.silhouette}, k={scorer.config.silhouette_weight:g}"
     )
 
 

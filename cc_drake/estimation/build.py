@@ -30,7 +30,6 @@ are counted exactly: every CEM plan on every fit + eval object, plus the referen
 
 from __future__ import annotations
 
-import dataclasses
 import math
 import os
 import shutil
@@ -40,18 +39,25 @@ from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
-import yaml
 
 from cc_drake.estimation.config import TreeConfig
 from cc_drake.estimation.node import NodeClassifier, node_ids, split
-from cc_drake.estimation.tree import NODE_FILES, PlanTree, read_tree_config, rollout_engines
+from cc_drake.estimation.tree import (
+    NODE_FILES,
+    PlanTree,
+    read_tree_config,
+    rollout_engines,
+    scene_recorded,
+)
 from cc_drake.experiment import CheckpointStore, PlanObjective
-from cc_drake.experiment.config import config_differences, derived_seeds
+from cc_drake.experiment.config import derived_seeds
 from cc_drake.experiment.lock import FolderLock
 from cc_drake.experiment.manifest import check_manifest, remove_manifest, write_manifest
 from cc_drake.factors import FACTOR_NAMES
 from cc_drake.files import write_json_atomic, write_npy_atomic, write_text_atomic
 from cc_drake.planners import CEMPlanner, SearchProblem
+from cc_drake.scoring import Scorer
+from cc_drake.typed_yaml import config_differences
 
 __all__ = ["build_tree", "node_episodes", "node_scenario"]
 
@@ -100,12 +106,12 @@ def build_tree(
 ) -> PlanTree:
     """Build (or resume) a tree into ``out``; returns the loaded :class:`PlanTree`.
 
-    engines: the simulator, ``factor_sets -> engine`` (default: Drake's rollout engine,
-    threads, 2 workers). callback(node_id, IterationRow) after every CEM iteration.
-    Raises ValueError / PermissionError before any simulation for a folder holding
-    another tree or one that is not writable.
+    engines: the simulator, ``factor_sets -> engine`` (default: Drake's rollout engine in
+    ``config.scene``, threads, its default workers). callback(node_id, IterationRow)
+    after every CEM iteration. Raises ValueError / PermissionError before any simulation
+    for a folder holding another tree (the scene included) or one that is not writable.
     """
-    engines = rollout_engines(workers=2) if engines is None else engines
+    engines = rollout_engines(config=config.scene) if engines is None else engines
     out = _make_folder(Path(out))
     with FolderLock(out):
         _prepare_folder(out, config)
@@ -162,7 +168,7 @@ def _settle_nodes(config, out: Path, ids, stores, planner, *, quiet: bool) -> No
     search checkpoint)."""
     from cc_drake.estimation.tree import load_node
 
-    scorer = _scorer(config)
+    scorer = Scorer(config.scorer)
     for node in ids:
         folder = out / "nodes" / node
         if not (folder / "node.json").is_file() and not (folder / "manifest.json").exists():
@@ -220,7 +226,7 @@ def _build_node(config, node, interval, folder, store, planner, engines, on_row)
     scenario = node_scenario(config, node, interval)
     write_text_atomic(folder / "scenario.yaml", scenario_to_yaml(scenario))
     sets = sample_object_sets(scenario)
-    scorer = _scorer(config)
+    scorer = Scorer(config.scorer)
     start = time.perf_counter()
     with engines(sets.fit.factors + sets.eval.factors) as engine:
         objective = PlanObjective(engine=engine, scorer=scorer, fit_labels=sets.fit.labels,
@@ -267,12 +273,6 @@ def _build_node(config, node, interval, folder, store, planner, engines, on_row)
     write_manifest(folder)
 
 
-def _scorer(config: TreeConfig):
-    from cc_drake.scoring import Scorer
-
-    return Scorer(**dataclasses.asdict(config.scorer))
-
-
 def _make_folder(out: Path) -> Path:
     """Create ``out`` (PermissionError naming it if that fails); its resolved path."""
     try:
@@ -284,10 +284,10 @@ def _make_folder(out: Path) -> Path:
 
 def _prepare_folder(out: Path, config: TreeConfig) -> None:
     """Write ``out``'s config.yaml and versions.json; refuse a folder holding another
-    tree (ValueError; a failed write is a WriteError naming the file)."""
+    tree (ValueError naming what differs, the scene included; a failed write is a
+    WriteError naming the file)."""
     if (out / "config.yaml").exists():
-        old = read_tree_config(out)
-        differences = config_differences(old.to_dict(), config.to_dict())
+        differences = _differences(out, config)
         if differences:
             raise ValueError(
                 f"{out} holds a tree with a different config ({'; '.join(differences)}); "
@@ -295,11 +295,24 @@ def _prepare_folder(out: Path, config: TreeConfig) -> None:
     elif (out / "nodes").exists():
         raise ValueError(f"{out} has a nodes/ folder but no config.yaml: not a tree folder "
                          "of this program; choose another --out")
-    write_text_atomic(out / "config.yaml", yaml.safe_dump(config.to_dict(), sort_keys=False))
+    write_text_atomic(out / "config.yaml", config.to_yaml())
     if not (out / "versions.json").exists():
         from cc_drake.experiment.results import software_versions
 
         write_json_atomic(out / "versions.json", software_versions())
+
+
+def _differences(out: Path, config: TreeConfig) -> list[str]:
+    """What differs between the tree config in ``out`` and ``config``. A folder whose
+    config.yaml does not record its scene (written before trees recorded theirs) was
+    built in a scene unknown now: that is a difference too."""
+    old, new = read_tree_config(out).to_dict(), config.to_dict()
+    if scene_recorded(out):
+        return config_differences(old, new)
+    del old["scene"], new["scene"]
+    return [*config_differences(old, new),
+            "scene: not recorded (folder: built before trees recorded their scene) vs "
+            "recorded (now); to resume it, add the scene it was built in to its config.yaml"]
 
 
 def _write_build_summary(out: Path, tree: PlanTree) -> None:

@@ -35,9 +35,9 @@ from cc_drake.experiment.config import ExperimentConfig
 from cc_drake.experiment.layout import SeedPaths
 from cc_drake.experiment.manifest import write_manifest
 from cc_drake.experiment.paper import cell_metadata
-from cc_drake.planners.protocol import IterationRow, Planner, SearchOutcome, SearchProblem
 from cc_drake.experiment.seeds import results_row
 from cc_drake.files import write_json_atomic, write_npy_atomic, write_text_atomic
+from cc_drake.planners.protocol import IterationRow, Planner, SearchOutcome, SearchProblem
 
 __all__ = ["SeedJob", "Searched", "WorkItem", "iteration_bar", "run_seed"]
 

@@ -23,9 +23,8 @@ import time
 from pathlib import Path
 
 import numpy as np
-import yaml
 
-from cc_drake.experiment.config import config_differences, derived_seeds
+from cc_drake.experiment.config import derived_seeds
 from cc_drake.factors import FACTOR_NAMES, FACTOR_RANGES, Factors
 from cc_drake.files import (
     write_json_atomic,
@@ -35,6 +34,7 @@ from cc_drake.files import (
 from cc_drake.identify.config import IdentifyConfig
 from cc_drake.identify.posterior import Posterior
 from cc_drake.identify.simulate import from_unit, sample_cubes, simulate_chunks, to_unit
+from cc_drake.typed_yaml import config_differences, load_typed
 
 __all__ = ["Identification", "Identifier", "build_identifier", "check_factor_values",
            "default_engines"]
@@ -44,7 +44,7 @@ SAMPLES = 1000
 """Posterior draws per cube: the mean and the quantiles are read from them."""
 
 
-def default_engines(*, backend: str = "threads", workers: int = 2):
+def default_engines(*, backend: str = "threads", workers: int | None = None):
     """Drake's rollout engine as ``factor_sets -> engine`` (the estimation package's)."""
     from cc_drake.estimation import rollout_engines
 
@@ -147,13 +147,16 @@ class Identifier:
 
 
 def read_config(folder: Path) -> IdentifyConfig:
+    """The IdentifyConfig of a build folder; ValueError naming the file."""
+    path = Path(folder) / "config.yaml"
     try:
-        data = yaml.safe_load((Path(folder) / "config.yaml").read_text())
-    except (OSError, yaml.YAMLError) as error:
-        raise ValueError(f"{folder}/config.yaml: not readable ({error})") from None
-    if not isinstance(data, dict):
-        raise ValueError(f"{folder}/config.yaml: not an identify config")
-    return IdentifyConfig.from_dict(data)
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as error:
+        raise ValueError(f"{path}: not readable ({error})") from None
+    try:
+        return load_typed(text, schema=IdentifyConfig)
+    except ValueError as error:
+        raise ValueError(f"{path}: not an identify config ({error})") from None
 
 
 def _prepare_folder(out: Path, config: IdentifyConfig) -> Path:
@@ -165,7 +168,7 @@ def _prepare_folder(out: Path, config: IdentifyConfig) -> Path:
                              "resume it, or choose another --out")
     try:
         out.mkdir(parents=True, exist_ok=True)
-        write_text_atomic(out / "config.yaml", yaml.safe_dump(config.to_dict(), sort_keys=False))
+        write_text_atomic(out / "config.yaml", config.to_yaml())
     except OSError as error:
         raise PermissionError(f"output folder {out} is not writable: {error}") from None
     if not (out / "versions.json").exists():

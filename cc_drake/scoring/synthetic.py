@@ -6,11 +6,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from cc_drake.episode import FRAME_PERIOD
+from cc_drake.episode import FRAME_PERIOD, START_HEIGHT
 
 __all__ = ["CUBE_START", "draw_fit_and_eval", "synthetic_trajectories"]
 
-CUBE_START = np.array([0.0, 0.0, 0.0325])  # m, cube centre resting on the table
+CUBE_START = np.array([0.0, 0.0, START_HEIGHT])  # m, the default cube's centre on the table
 
 
 def synthetic_trajectories(

@@ -10,7 +10,7 @@ import time
 
 import numpy as np
 
-from cc_drake.scoring.config import DEFAULT_RESOLUTION
+from cc_drake.scoring.config import DEFAULT_RESOLUTION, ScorerConfig
 from cc_drake.scoring.divergence import DEFAULT_GAMMA, soft_dtw_matrix
 from cc_drake.scoring.scorer import Scorer
 from cc_drake.scoring.synthetic import draw_fit_and_eval
@@ -107,25 +107,26 @@ def run_gamma_study(
     for gamma in gammas:
         row = {"gamma": gamma}
         for name, variant in variants.items():
-            row[name] = _scores(Scorer(gamma=gamma), seeds, variant)
+            row[name] = _scores(Scorer(ScorerConfig(gamma=gamma)), seeds, variant)
         study["scores"].append(row)
     study["regime"] = _regime(gammas)
     for factor in downsamples:
         row = {"downsample": factor}
         for name, variant in variants.items():
-            row[name] = _scores(Scorer(downsample=factor), seeds, variant)
+            row[name] = _scores(Scorer(ScorerConfig(downsample=factor)), seeds, variant)
         study["downsample"].append(row)
     study["units"] = {
         "metres": _scores(Scorer(), seeds, {}),
         "millimetres": _scores(
-            Scorer(gamma=DEFAULT_GAMMA * 1e6, resolution=DEFAULT_RESOLUTION * 1e3), seeds, {},
-            scale=1e3,
+            Scorer(ScorerConfig(gamma=DEFAULT_GAMMA * 1e6, resolution=DEFAULT_RESOLUTION * 1e3)),
+            seeds, {}, scale=1e3,
         ),
     }
     study["original"] = {"seeds": len(original_seeds)}
     if len(original_seeds):
         for name, variant in variants.items():
-            study["original"][name] = _scores(Scorer.original_recipe(), original_seeds, variant)
+            study["original"][name] = _scores(Scorer(ScorerConfig.original()), original_seeds,
+                                              variant)
     return study
 
 

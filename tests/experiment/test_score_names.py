@@ -8,9 +8,9 @@ from types import SimpleNamespace
 
 import pytest
 
-from cc_drake.planners.protocol import IterationRow
 from cc_drake.experiment.results import SUMMARY_COLUMNS
 from cc_drake.experiment.seed_job import iteration_bar
+from cc_drake.planners.protocol import IterationRow
 from cc_drake.viz.results import read_results_folder
 
 DOCS = Path(__file__).resolve().parents[2] / "docs" / "results"

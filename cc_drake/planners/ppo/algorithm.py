@@ -44,7 +44,8 @@ import numpy as np
 import stable_baselines3
 from stable_baselines3.common.callbacks import BaseCallback
 
-from cc_drake.planners.ppo.config import HORIZON, PPO_PRESETS, PPOConfig, ppo_preset
+from cc_drake.episode import HORIZON
+from cc_drake.planners.ppo.config import PPO_PRESETS, PPOConfig, ppo_preset
 from cc_drake.rl.env import OBSERVATIONS
 
 __all__ = [
