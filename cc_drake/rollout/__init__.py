@@ -18,10 +18,12 @@ first call, and Ray is imported only when it is used.
 
 from cc_drake.rollout.engine import (
     BACKENDS,
+    DEFAULT_WORKERS,
     MAX_DEATHS_IN_A_ROW,
     RolloutEngine,
     RolloutResult,
     RolloutWorkerError,
+    check_backend,
     simulate,
     validate_plans,
 )
@@ -51,6 +53,7 @@ from cc_drake.rollout.workers import (
 
 __all__ = [
     "BACKENDS",
+    "DEFAULT_WORKERS",
     "MAX_DEATHS_IN_A_ROW",
     "RAY_MISSING",
     "Begin",
@@ -69,6 +72,7 @@ __all__ = [
     "WarmUp",
     "WorkerDied",
     "check_address",
+    "check_backend",
     "check_ray_capacity",
     "death_summary",
     "describe_exit",
