@@ -56,6 +56,7 @@ from cc_drake.rollout.workers import (
     Request,
     RunPlans,
     StepKnot,
+    Stopped,
     WarmUp,
     WorkerDied,
 )
@@ -204,20 +205,23 @@ class RolloutEngine:
     def __enter__(self) -> RolloutEngine:
         return self
 
-    def __exit__(self, *exc) -> None:
-        self.close()
+    def __exit__(self, exc_type, *exc) -> None:
+        self.close(abort=exc_type is not None)
 
     def __len__(self) -> int:
         return len(self.factor_sets)
 
-    def close(self) -> None:
+    def close(self, *, abort: bool = False) -> None:
+        """Ends the workers. With ``abort`` (leaving the ``with`` block on an exception,
+        e.g. Ctrl-C or SIGTERM) a call still running in another thread is not waited
+        for: a local shard stops before its next episode, a process is terminated."""
         if self._closed:
             return
         self._closed = True
-        if self._pool is not None:
-            self._pool.shutdown()
         for worker in self._workers:
-            worker.close()
+            worker.close(abort=abort)
+        if self._pool is not None:
+            self._pool.shutdown(wait=True, cancel_futures=True)
 
     def variations_of(self, worker: int) -> list[int]:
         """The indices (into ``factor_sets``) of the variations ``worker`` owns."""
@@ -241,6 +245,8 @@ class RolloutEngine:
                     self._replay[index] = False
                 value = self._workers[index].call(request)
             except WorkerDied as death:
+                if self._closed:  # ended by close(abort=True): no answer is waited for
+                    raise Stopped(f"rollout worker {index} was closed") from None
                 self._Restart(index, death.how)
                 continue
             self._deaths[index] = 0

@@ -64,7 +64,7 @@ class RayWorker:
         self.where  # noqa: B018 (answered before this call: resolve it while alive)
         return value
 
-    def close(self) -> None:
+    def close(self, *, abort: bool = False) -> None:
         try:
             self._ray.kill(self._actor)
         except Exception:  # noqa: BLE001 (already dead, or Ray shut down)

@@ -8,7 +8,10 @@ module level; :func:`import_ray` does, with a clear error when it is missing.
   :class:`cc_drake.rollout.engine.RolloutEngine` (one actor per worker, each owning a
   shard of the variations).
 - :class:`RaySession`: connect to a cluster (``address="auto"`` or ``"HOST:PORT"``) or
-  start Ray on this machine, and shut it down afterwards if it started it.
+  start Ray on this machine, and shut it down afterwards if it started it; a Ray it
+  starts ends with the process however the process ends
+  (:mod:`cc_drake.rollout.ray_reaper`: a SIGKILLed driver left Ray's agents running
+  for about a minute).
 - ``cc_drake.experiment.executor``: cells x seeds as Ray tasks (``--executor ray``).
 """
 
@@ -17,9 +20,14 @@ from __future__ import annotations
 import logging
 import re
 import socket
+import subprocess
+
+from cc_drake.rollout.ray_reaper import start_reaper
 
 __all__ = ["RAY_MISSING", "RaySession", "check_address", "death_summary", "ensure_ray",
            "import_ray"]
+
+_PROCESS_SESSION = None  # the session ensure_ray started: it lasts as long as the process
 
 RAY_MISSING = "Ray is not installed: pip install 'cc-drake[ray]' (or 'ray>=2.9,<3')"
 
@@ -59,9 +67,11 @@ def death_summary(error) -> str:
 def ensure_ray():
     """The ``ray`` module, connected: a local Ray (all CPUs, no dashboard) is started for
     the rest of the process if none is initialised (Ray stops it at exit)."""
+    global _PROCESS_SESSION
     ray = import_ray()
     if not ray.is_initialized():
-        RaySession().__enter__()
+        _PROCESS_SESSION = RaySession()
+        _PROCESS_SESSION.__enter__()
     return ray
 
 
@@ -79,6 +89,7 @@ class RaySession:
         self.address = address
         self.num_cpus = num_cpus
         self.started = False
+        self._reaper: subprocess.Popen | None = None
 
     def __enter__(self):
         ray = import_ray()
@@ -96,6 +107,8 @@ class RaySession:
                              f"({str(error).splitlines()[0]}); start one with "
                              "`ray start --head` or leave --address out") from None
         self.started = True
+        if self.address is None:
+            self._reaper = start_reaper()
         return ray
 
     def _Probe(self) -> None:
@@ -114,3 +127,10 @@ class RaySession:
         if self.started:
             import_ray().shutdown()
             self.started = False
+        if self._reaper is not None:  # it ends what shutdown left, then itself
+            self._reaper.stdin.close()
+            try:
+                self._reaper.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                self._reaper.kill()
+            self._reaper = None

@@ -38,7 +38,7 @@ if TYPE_CHECKING:
     from cc_drake.scene.variation import Episode
 
 __all__ = ["Begin", "Episodes", "LocalWorker", "ProcessWorker", "Request", "RunPlans", "Shard",
-           "StepKnot", "WarmUp", "WorkerDied", "describe_exit", "this_process"]
+           "Stopped", "StepKnot", "WarmUp", "WorkerDied", "describe_exit", "this_process"]
 
 Answer = TypeVar("Answer", covariant=True)
 
@@ -56,19 +56,38 @@ def this_process() -> str:
     return f"pid {os.getpid()} on {socket.gethostname()}"
 
 
-class Shard:
-    """The variations one worker owns, built lazily, and their episodes."""
+class Stopped(Exception):
+    """A shard's call ended early because its worker was closed (the engine is closing
+    after an interruption: nobody waits for the answer)."""
 
-    def __init__(self, factor_sets: Sequence[Factors], config):
+
+class Shard:
+    """The variations one worker owns, built lazily, and their episodes.
+
+    stop: set from another thread, it ends the running call before its next episode
+    (:class:`Stopped`), so that a closing engine does not wait for a whole batch.
+    """
+
+    def __init__(self, factor_sets: Sequence[Factors], config, *,
+                 stop: threading.Event | None = None):
         self._factor_sets = list(factor_sets)
         self._config = config
         self._variations = None
+        self._stop = stop
+
+    def _CheckStop(self) -> None:
+        if self._stop is not None and self._stop.is_set():
+            raise Stopped("the rollout worker was closed")
 
     def _Variations(self):
         if self._variations is None:
             from cc_drake.scene import Variation
 
-            self._variations = [Variation(f, self._config) for f in self._factor_sets]
+            variations = []
+            for factors in self._factor_sets:
+                self._CheckStop()
+                variations.append(Variation(factors, self._config))
+            self._variations = variations
         return self._variations
 
     def where(self) -> str:
@@ -81,7 +100,14 @@ class Shard:
     def run(self, plans: np.ndarray) -> list[list]:
         """Episodes [plan][variation] of this shard."""
         variations = self._Variations()
-        return [[variation.run(plan) for variation in variations] for plan in plans]
+        episodes = []
+        for plan in plans:
+            row = []
+            for variation in variations:
+                self._CheckStop()
+                row.append(variation.run(plan))
+            episodes.append(row)
+        return episodes
 
     def begin(self) -> None:
         for variation in self._Variations():
@@ -91,6 +117,7 @@ class Shard:
         """Steps every variation through one knot; returns their cube states (n, 13)."""
         states = []
         for variation in self._Variations():
+            self._CheckStop()
             variation.step_knot(knot, action)
             states.append(variation.current_cube_state())
         return np.array(states)
@@ -173,17 +200,19 @@ class Episodes:
 
 
 class LocalWorker:
-    """A shard in the calling process (it can not die apart from the caller)."""
+    """A shard in the calling process (it can not die apart from the caller); closed
+    while a thread runs a call on it, the call ends before its next episode."""
 
     def __init__(self, factor_sets, config):
-        self._shard = Shard(factor_sets, config)
+        self._stop = threading.Event()
+        self._shard = Shard(factor_sets, config, stop=self._stop)
         self.where = "this process"
 
     def call(self, request: Request[Answer]) -> Answer:
         return self._shard.serve(request)
 
-    def close(self) -> None:
-        pass
+    def close(self, *, abort: bool = False) -> None:
+        self._stop.set()
 
 
 def describe_exit(exitcode: int | None) -> str:
@@ -238,7 +267,11 @@ class ProcessWorker:
             raise RuntimeError(f"rollout worker process failed: {value}")
         return value
 
-    def close(self) -> None:
+    def close(self, *, abort: bool = False) -> None:
+        """Ends the process: asked to (it finishes the call it is in), or at once with
+        ``abort`` (an interrupted engine: the call's answer is not wanted)."""
+        if abort:
+            self._process.terminate()
         try:
             self._connection.send(None)
         except (BrokenPipeError, OSError):
