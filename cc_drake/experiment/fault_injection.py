@@ -3,12 +3,16 @@
 :func:`run_fault_injection` runs one command of ``cc-drake experiment`` (e.g. an RQ1
 cell) twice in subprocesses, into two folders:
 
-1. ``reference/``: uninterrupted; its wall time sets the scale of the kill moments.
+1. ``reference/``: uninterrupted; its timings (start-up, an iteration, the test and
+   the writing) set the scale of the kill moments.
 2. ``faulted/``: started again and again, each attempt hit by one fault at a random
-   moment, log-uniform between 0.2 s and the reference's wall time (so the kills
-   spread over every stage: the start-up, the engine build, the search, the test, the
-   writing of the results; an attempt resumes what the last one checkpointed, so the
-   later stages are reached by the attempts killed late):
+   moment, log-uniform between 0.2 s and 1.1 times what the reference says is left of
+   the run given what the folder holds (start-up + the iterations not checkpointed +
+   the test and writing). An attempt resumes what the last one checkpointed, so the
+   kills spread over every stage of the unfinished seed (start-up, engine build,
+   search, test, writing) and only the occasional draw beyond what is left lets the
+   seed finish before the last kill (the later kills then hit reruns of the finished
+   folder):
 
    - SIGKILL of the whole command (its process group: the driver and its rollout
      workers), until ``kills`` attempts have been killed;
@@ -141,6 +145,20 @@ class _Reference:
         return {**timing, "interrupted_from_outside": self.interruptions}
 
 
+def _left(reference: dict[str, Any], progress: dict[str, Any]) -> float:
+    """Seconds the reference took for what the faulted folder does not hold yet: the
+    start-up, the iterations not checkpointed, the test and the writing (a finished
+    folder: the start-up and the check of the finished seed, taken as the start-up)."""
+    iteration = reference["iteration_seconds"]
+    startup = max(0.2, reference["first_checkpoint_seconds"] - iteration)
+    if progress["finished_seeds"]:
+        return startup
+    total = reference["iterations"]
+    rest = max(0.0, reference["seconds"] - reference["first_checkpoint_seconds"]
+               - (total - 1) * iteration)
+    return startup + max(0, total - progress["iterations"]) * iteration + rest
+
+
 def _reference(out: Path, args: list[str]) -> dict[str, Any]:
     """Run the reference; its wall time and the time its first checkpoint appeared."""
     return _Reference(out, args).wait()
@@ -154,7 +172,7 @@ def _reference_timing(out: Path, process, start: float, first: float | None) -> 
     iteration = float(np.median([row["seconds"] for seed in ResultsPaths(out).seed_folders()
                                  for row in json.loads(seed.checkpoint.read_text())["rows"]]))
     return {"seconds": seconds, "first_checkpoint_seconds": first or seconds,
-            "iteration_seconds": iteration}
+            "iteration_seconds": iteration, "iterations": _progress(out)["iterations"]}
 
 
 def _kill_a_worker(process: subprocess.Popen, record: dict[str, Any], *, delay: float,
@@ -272,7 +290,8 @@ def run_fault_injection(*, out: str | os.PathLike, args: list[str], kills: int =
         if fault == "worker_sigkill":  # counted from the moment the workers are up
             delay = float(rng.uniform(0.2, 0.25 * longest))
         else:
-            delay = float(np.exp(rng.uniform(np.log(0.2), np.log(longest))))
+            left = longest if background is not None else _left(reference, progress)
+            delay = float(np.exp(rng.uniform(np.log(0.2), np.log(max(0.3, 1.1 * left)))))
         attempts.append(_attempt(out / "faulted", args, fault=fault, delay=delay, rng=rng))
         if fault == "worker_sigkill" and not attempts[-1]["injected"]:
             faults.append(fault)  # no worker was alive at that moment: try again later
