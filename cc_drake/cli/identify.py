@@ -24,8 +24,9 @@ from cc_drake.factors import FACTOR_NAMES, FACTOR_UNITS
 
 DESCRIPTION = (
     "Identify every causal factor of a cube from K pushes: a joint posterior over the "
-    "five factors (sbi's NPE trained on simulated cubes), the pushes designed at random "
-    "or by causal curiosity (one CEM search per factor). See docs/identify.md."
+    "five factors (sbi's NPE trained on simulated cubes), the pushes designed at random, "
+    "by causal curiosity (one CEM search per factor) or for the information they add. "
+    "See docs/identify.md."
 )
 
 
@@ -46,8 +47,9 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     build.add_argument("--out", type=Path, required=True, help="the identifier folder")
     build.add_argument("--pushes", type=int, default=3, help="K plans per cube, 1-5 (default 3)")
     build.add_argument("--design", default="random",
-                       help="random (K random plans, default) or cem (one CEM search on "
-                       "rq1/<factor> per push, factors in the paper's order)")
+                       help="random (K random plans, default), cem (one CEM search on "
+                       "rq1/<factor> per push, factors in the paper's order) or info (K of "
+                       "the profile's candidate plans, each adding the most information)")
     build.add_argument("--profile", default="default",
                        help="default (900 episodes) or quick (240 episodes: a smoke build)")
     build.add_argument("--budget", type=int, default=None,

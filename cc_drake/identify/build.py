@@ -216,7 +216,8 @@ def build_identifier(*, config: IdentifyConfig, out, engines=None, quiet: bool =
             "train_episodes": len(values) * config.pushes,
             "episodes": design["episodes"] + len(values) * config.pushes,
             "failed_train_cubes": int(sum(f is not None for f in failures)),
-            "searches": design.get("searches", []), "posterior": posterior.info,
+            "searches": design.get("searches", []), "info": design.get("info"),
+            "posterior": posterior.info,
             "seconds_last_session": time.perf_counter() - start,
             "peak_memory_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
             "diagrams_at_once": min(config.chunk, len(values))})

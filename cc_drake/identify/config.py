@@ -10,9 +10,10 @@ This module deliberately does not use ``from __future__ import annotations``: Dr
 ``yaml_load_typed`` reads the field types from the class.
 
 The simulation budget is counted in episodes and shared by the design and the training
-set: a ``cem`` design spends ``search_episodes`` on its searches and trains on
-``(budget - search_episodes) // pushes`` cubes, a ``random`` design trains on
-``budget // pushes`` cubes, so the designs are compared at equal budget.
+set: a ``cem`` design spends ``design_episodes`` on its searches, an ``info`` design on
+its candidates' pool (``info_candidates x info_cubes``), and each trains on
+``(budget - design_episodes) // pushes`` cubes; a ``random`` design trains on
+``budget // pushes`` cubes. So the designs are compared at equal budget.
 """
 
 import dataclasses
@@ -24,8 +25,9 @@ from cc_drake.typed_yaml import load_profile
 
 __all__ = ["DESIGNS", "ESTIMATORS", "PROFILES", "IdentifyConfig", "resolve_identify_config"]
 
-DESIGNS = ("random", "cem")
-"""The fixed designs: K random plans, or one CEM search per factor (RQ1's)."""
+DESIGNS = ("random", "cem", "info")
+"""K random plans; one CEM search per factor (RQ1's); or K of ``info_candidates`` random
+plans chosen greedily for the information they add (:mod:`cc_drake.identify.information`)."""
 ESTIMATORS = ("nsf", "maf")
 """sbi's density estimators offered (a neural spline flow, a masked autoregressive flow)."""
 PROFILES = ("quick", "default")
@@ -49,6 +51,8 @@ class IdentifyConfig:
         seed: every random draw of the build derives from it.
         cem_plans, cem_iterations, cem_objects: the cem design's search per factor: plans
             per iteration, iterations, objects per group in the fit and in the eval set.
+        info_candidates, info_cubes: the info design's candidate plans and the pool of
+            cubes (drawn from the prior) each candidate is simulated on.
         estimator: sbi's density estimator, ``nsf`` or ``maf``.
         chunk: training cubes simulated (and saved) together.
     """
@@ -61,6 +65,8 @@ class IdentifyConfig:
     cem_plans: int = 3
     cem_iterations: int = 2
     cem_objects: int = 3
+    info_candidates: int = 8
+    info_cubes: int = 32
     estimator: str = "nsf"
     chunk: int = 50
 
@@ -83,6 +89,11 @@ class IdentifyConfig:
         _check_int("seed", self.seed, 0)
         for name in ("cem_plans", "cem_iterations", "cem_objects", "chunk"):
             _check_int(name, getattr(self, name), 1)
+        _check_int("info_candidates", self.info_candidates, 1)
+        _check_int("info_cubes", self.info_cubes, 10)  # 5-fold cross-validation
+        if self.design == "info" and self.info_candidates < self.pushes:
+            raise ValueError(f"info_candidates {self.info_candidates} is invalid: the info "
+                             f"design chooses {self.pushes} pushes among them")
         _check_int("budget", self.budget, 1)
         if self.train_cubes < 20:
             raise ValueError(
@@ -103,6 +114,8 @@ class IdentifyConfig:
 
     @property
     def design_episodes(self) -> int:
+        if self.design == "info":
+            return self.info_candidates * self.info_cubes
         return len(self.searched_factors) * self.search_episodes_per_factor
 
     @property
@@ -136,6 +149,8 @@ def resolve_identify_config(*, pushes: int = 3, design: str = "random",
     300
     >>> resolve_identify_config(pushes=3, design="cem").train_cubes
     216
+    >>> resolve_identify_config(pushes=3, design="info").train_cubes
+    214
     """
     if profile not in PROFILES:
         raise ValueError(f"profile {profile!r} is unknown; choose one of {', '.join(PROFILES)}")

@@ -1,4 +1,5 @@
-"""The designs of the K pushes: random plans, or causal curiosity's plans (CEM per factor).
+"""The designs of the K pushes: random plans, causal curiosity's plans (CEM per factor),
+or the plans that add the most information.
 
 - ``random``: K plans drawn uniformly in [-1, 1], seeded: no search at all.
 - ``cem``: for the k-th push, one CEM search on RQ1's scenario of the k-th factor
@@ -8,6 +9,12 @@
   the best plan is the push. Each search checkpoints every iteration in
   ``design/<factor>/``, so a build killed inside a search resumes from its last
   iteration with the same plans.
+- ``info``: ``info_candidates`` random plans (seeded apart from ``random``'s) simulated on
+  ``info_cubes`` cubes drawn from the prior (``design/info_pool/``, in chunks that a
+  rerun reuses), then K of them chosen greedily, each the one adding the most to a
+  lower bound on the information about the factors
+  (:mod:`cc_drake.identify.information`); the choice and every candidate's bound at
+  every step are written to ``design/info.json``.
 """
 
 from __future__ import annotations
@@ -22,13 +29,39 @@ from cc_drake.experiment.config import derived_seeds
 from cc_drake.files import read_json, write_json_atomic, write_npy_atomic
 from cc_drake.identify.config import IdentifyConfig
 
-__all__ = ["design_plans", "random_plans"]
+__all__ = ["design_plans", "info_candidates", "random_plans"]
 
 
 def random_plans(count: int, seed: int) -> np.ndarray:
     """(count, 6, 9) plans uniform in [-1, 1], seeded."""
     rng = np.random.default_rng(derived_seeds(seed, "identify/random_plans")[1])
     return rng.uniform(-1.0, 1.0, (count, HORIZON, ACTION_DIM))
+
+
+def info_candidates(config: IdentifyConfig) -> np.ndarray:
+    """(info_candidates, 6, 9) the info design's candidate plans, uniform in [-1, 1]."""
+    rng = np.random.default_rng(derived_seeds(config.seed, "identify/info_candidates")[1])
+    return rng.uniform(-1.0, 1.0, (config.info_candidates, HORIZON, ACTION_DIM))
+
+
+def _info_design(config: IdentifyConfig, out: Path, engines, quiet: bool):
+    """The info design's K plans and what it spent (see the module doc)."""
+    from cc_drake.identify.information import select_pushes
+    from cc_drake.identify.simulate import sample_cubes, simulate_chunks, to_unit
+
+    candidates = info_candidates(config)
+    done = out / "design" / "info.json"
+    if done.is_file():
+        choice = read_json(done, what="info design")
+    else:
+        pool = sample_cubes(config.info_cubes, derived_seeds(config.seed, "identify/info_pool")[0])
+        summaries, _ = simulate_chunks(out / "design" / "info_pool", pool, candidates, engines,
+                                       chunk=config.chunk, desc="info design", quiet=quiet)
+        choice = select_pushes(summaries, to_unit(pool), config.pushes,
+                               seed=derived_seeds(config.seed, "identify/info_choice")[1])
+        write_json_atomic(done, choice)
+    plans = candidates[choice["chosen"]]
+    return plans, {"episodes": config.design_episodes, "info": choice}
 
 
 def _search_scenario(config: IdentifyConfig, factor: str):
@@ -90,6 +123,8 @@ def design_plans(config: IdentifyConfig, out: Path, engines, *, quiet: bool = Fa
 
     if config.design == "random":
         return random_plans(config.pushes, config.seed), {"episodes": 0}
+    if config.design == "info":
+        return _info_design(config, out, engines, quiet)
     plans, searches = [], []
     with progress(config.design_episodes, "cem design", quiet) as bar:
         for factor in config.searched_factors:

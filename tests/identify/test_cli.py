@@ -87,3 +87,18 @@ def test_tiny_real_build_through_the_cli(tmp_path, capsys):
     results = json.loads((out / "evaluation" / "results.json").read_text())
     assert [row["factor"] for row in results["heldout"]["rows"]] == list(FACTOR_NAMES)
     assert (out / "evaluation" / "coverage.png").is_file()
+
+
+@pytest.mark.slow
+def test_tiny_real_info_build_through_the_cli(tmp_path):
+    """The quick profile's info design: 4 candidate plans on 10 pool cubes (real Drake),
+    the most informative one kept as the push."""
+    out = tmp_path / "info"
+    assert main(["identify", "build", "--out", str(out), "--pushes", "1", "--design", "info",
+                 "--profile", "quick", "--budget", "60", "--workers", "2", "--quiet"]) == 0
+    choice = json.loads((out / "design" / "info.json").read_text())
+    assert len(choice["chosen"]) == 1 and set(choice["steps"][0]["candidates"]) == {
+        "0", "1", "2", "3"}
+    built = json.loads((out / "build.json").read_text())
+    assert built["design_episodes"] == 40 and built["train_cubes"] == 20
+    assert np.load(out / "plans.npy").shape == (1, 6, 9)

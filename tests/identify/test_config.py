@@ -18,10 +18,16 @@ def test_equal_budget_split_between_design_and_training():
     assert cem.searched_factors == ("mass", "size", "lateral_friction")
     assert cem.design_episodes == 3 * (2 * 3 * 12 + 12)
     assert cem.design_episodes + cem.pushes * cem.train_cubes <= cem.budget
+    # 8 candidate plans on 32 pool cubes: about what the cem design spends
+    info = resolve_identify_config(pushes=3, design="info", profile="default")
+    assert (info.info_candidates, info.info_cubes, info.design_episodes) == (8, 32, 256)
+    assert info.train_cubes == (900 - 256) // 3
 
 
 @pytest.mark.parametrize(("fields", "named"), [
-    ({"pushes": 0}, "pushes"), ({"pushes": 6}, "pushes"), ({"design": "info"}, "design"),
+    ({"pushes": 0}, "pushes"), ({"pushes": 6}, "pushes"), ({"design": "grid"}, "design"),
+    ({"design": "info", "info_candidates": 2}, "info_candidates"),
+    ({"info_cubes": 5}, "info_cubes"),
     ({"estimator": "mdn"}, "estimator"), ({"seed": -1}, "seed"), ({"budget": 30}, "budget"),
 ])
 def test_bad_values_refused_naming_the_field(fields, named):

@@ -6,3 +6,7 @@ budget: 900
 cem_plans: 3
 cem_iterations: 2
 cem_objects: 3
+# The info design simulates 8 candidate plans on 32 pool cubes (256 episodes, about the
+# cem design's 252) and keeps the K that add the most information.
+info_candidates: 8
+info_cubes: 32

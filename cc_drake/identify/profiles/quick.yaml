@@ -5,3 +5,5 @@ budget: 240
 cem_plans: 2
 cem_iterations: 1
 cem_objects: 2
+info_candidates: 4
+info_cubes: 10
