@@ -6,13 +6,13 @@ cell) twice in subprocesses, into two folders:
 1. ``reference/``: uninterrupted; its timings (start-up, an iteration, the test and
    the writing) set the scale of the kill moments.
 2. ``faulted/``: started again and again, each attempt hit by one fault at a random
-   moment, log-uniform between 0.2 s and 1.1 times what the reference says is left of
-   the run given what the folder holds (start-up + the iterations not checkpointed +
-   the test and writing). An attempt resumes what the last one checkpointed, so the
-   kills spread over every stage of the unfinished seed (start-up, engine build,
-   search, test, writing) and only the occasional draw beyond what is left lets the
-   seed finish before the last kill (the later kills then hit reruns of the finished
-   folder):
+   moment, uniform over the next stretch of the work the folder still lacks, timed by
+   the reference: the start-up and two iterations while the search is unfinished, the
+   start-up and 1.5 times the test and writing once it is done, 1.1 times the start-up
+   for a rerun of the finished folder (:func:`kill_window`). An attempt resumes what
+   the last one checkpointed, so the kills spread over every stage of the unfinished
+   seed (start-up, engine build, search, test, writing) in about the proportion of
+   their durations, and each attempt has a fair chance to move on:
 
    - SIGKILL of the whole command (its process group: the driver and its rollout
      workers), until ``kills`` attempts have been killed;
@@ -20,7 +20,8 @@ cell) twice in subprocesses, into two folders:
      ``worker_kills`` of the attempts (every other attempt while the seed is
      unfinished): the first worker alive a random while (uniform, up to a quarter of the
      longest delay) after the command's workers are up, the command then left to go on
-     for a random while before a SIGKILL of the command, if it still runs; survived when
+     for 3-6 s (enough for the engine to restart it) before a SIGKILL of the command, if
+     it still runs; survived when
      the engine restarted the worker (a new worker process appeared, or its warning
      says "restarting") and the attempt ended well or by that SIGKILL;
    - one attempt started under a file-size limit of 4 KiB (``RLIMIT_FSIZE``, the
@@ -54,7 +55,7 @@ import numpy as np
 from cc_drake.experiment.layout import ResultsPaths, SeedPaths
 from cc_drake.experiment.manifest import MANIFEST_NAME
 
-__all__ = ["compare_results", "run_fault_injection"]
+__all__ = ["compare_results", "kill_window", "run_fault_injection"]
 
 TIMING_KEYS = ("seconds", "sim_seconds", "score_seconds", "timing", "test_seconds",
                "build_seconds", "search_seconds")
@@ -145,18 +146,28 @@ class _Reference:
         return {**timing, "interrupted_from_outside": self.interruptions}
 
 
-def _left(reference: dict[str, Any], progress: dict[str, Any]) -> float:
-    """Seconds the reference took for what the faulted folder does not hold yet: the
-    start-up, the iterations not checkpointed, the test and the writing (a finished
-    folder: the start-up and the check of the finished seed, taken as the start-up)."""
+def kill_window(reference: dict[str, Any], progress: dict[str, Any]) -> float:
+    """The seconds a kill moment is drawn from (uniformly), given what the faulted
+    folder holds (``progress``) and the reference's timings: its start-up (to the first
+    checkpoint, less one iteration) and two iterations while the search is unfinished;
+    the start-up and 1.5 times the test and writing once the search is done; 1.1 times
+    the start-up for a rerun of a finished folder.
+
+    >>> timing = {"seconds": 40.0, "first_checkpoint_seconds": 15.0,
+    ...           "iteration_seconds": 5.0, "iterations": 4}
+    >>> [kill_window(timing, {"iterations": i, "finished_seeds": 0}) for i in (0, 4)]
+    [20.0, 25.0]
+    """
     iteration = reference["iteration_seconds"]
     startup = max(0.2, reference["first_checkpoint_seconds"] - iteration)
     if progress["finished_seeds"]:
-        return startup
+        return 1.1 * startup
     total = reference["iterations"]
-    rest = max(0.0, reference["seconds"] - reference["first_checkpoint_seconds"]
+    if progress["iterations"] < total:
+        return startup + 2.0 * iteration
+    rest = max(1.0, reference["seconds"] - reference["first_checkpoint_seconds"]
                - (total - 1) * iteration)
-    return startup + max(0, total - progress["iterations"]) * iteration + rest
+    return startup + 1.5 * rest
 
 
 def _reference(out: Path, args: list[str]) -> dict[str, Any]:
@@ -199,7 +210,7 @@ def _kill_a_worker(process: subprocess.Popen, record: dict[str, Any], *, delay: 
     victim = int(rng.choice(workers))
     os.kill(victim, signal.SIGKILL)
     record.update(injected=True, worker_pid=victim)
-    more = float(rng.uniform(0.5, max(2.0 * delay, 1.0)))
+    more = float(rng.uniform(3.0, 6.0))
     deadline = time.monotonic() + more
     seen = set(workers)
     while process.poll() is None and time.monotonic() < deadline:
@@ -289,9 +300,10 @@ def run_fault_injection(*, out: str | os.PathLike, args: list[str], kills: int =
             background.poll()
         if fault == "worker_sigkill":  # counted from the moment the workers are up
             delay = float(rng.uniform(0.2, 0.25 * longest))
+        elif background is not None:
+            delay = float(np.exp(rng.uniform(np.log(0.2), np.log(longest))))
         else:
-            left = longest if background is not None else _left(reference, progress)
-            delay = float(np.exp(rng.uniform(np.log(0.2), np.log(max(0.3, 1.1 * left)))))
+            delay = float(rng.uniform(0.2, kill_window(reference, progress)))
         attempts.append(_attempt(out / "faulted", args, fault=fault, delay=delay, rng=rng))
         if fault == "worker_sigkill" and not attempts[-1]["injected"]:
             faults.append(fault)  # no worker was alive at that moment: try again later
