@@ -12,8 +12,20 @@ its mean squared error as variance, the bound is
 
 The MSE is measured by 5-fold cross-validation of an extra-trees regressor on a pool of
 cubes drawn from the prior, each simulated with every candidate plan, so the bound is
-estimated on cubes the regressor did not fit. The design is greedy: S starts empty and
-the candidate that maximises B(S + {m}) is added until S holds K plans.
+estimated on cubes the regressor did not fit.
+
+Any q that reads only part of x is a q too, so the bound of S + {m} is at least the
+bound of S and the bound of {m} alone, factor by factor: B_j(S + {m}) = max(B_j(S),
+B_j({m}), B^_j(S + {m})), B^ the regressor's on all of S + {m}. This matters: on a few
+hundred cubes a regressor given more pushes loses some of what one push told it (on the
+random design's 300 training cubes, size fell from 1.77 to 1.03 nats when the second
+and third pushes' 126 numbers were added), so without the max a push that adds
+information about one factor would look like a loss. (Choosing the best of three
+estimates on the same folds flatters the bound a little; the comparison between
+candidates, which all get the same treatment, is what the design uses.)
+
+The design is greedy: S starts empty and the candidate that maximises B(S + {m}) is
+added until S holds K plans.
 
 The K plans are chosen before any cube is identified (the design is sequential over the
 pushes, not adaptive to one cube's answers): they are fixed and saved as ``plans.npy``
@@ -86,6 +98,8 @@ def select_pushes(pool_summaries: np.ndarray, unit: np.ndarray, pushes: int, *,
     good = np.all(np.isfinite(pool_summaries), axis=1)
     per_push = pool_summaries[good].reshape(int(good.sum()), candidates, PUSH_SUMMARY_SIZE)
     unit = np.asarray(unit, dtype=np.float64)[good]
+    alone = [information_bound(per_push[:, m], unit, seed=seed) for m in range(candidates)]
+    so_far = np.full(unit.shape[1], -np.inf)
     chosen: list[int] = []
     steps = []
     for _ in range(pushes):
@@ -93,10 +107,12 @@ def select_pushes(pool_summaries: np.ndarray, unit: np.ndarray, pushes: int, *,
         for m in range(candidates):
             if m in chosen:
                 continue
-            features = per_push[:, chosen + [m]].reshape(len(unit), -1)
-            bounds[m] = information_bound(features, unit, seed=seed)
+            together = alone[m] if not chosen else information_bound(
+                per_push[:, chosen + [m]].reshape(len(unit), -1), unit, seed=seed)
+            bounds[m] = np.maximum.reduce([so_far, alone[m], together])
         best = max(bounds, key=lambda m: (float(bounds[m].sum()), -m))
         chosen.append(best)
+        so_far = bounds[best]
         steps.append({"chosen": best, "bound": float(bounds[best].sum()),
                       "per_factor": [float(b) for b in bounds[best]],
                       "candidates": {str(m): float(b.sum()) for m, b in bounds.items()}})
