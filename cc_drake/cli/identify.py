@@ -87,6 +87,14 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
     evaluate.add_argument("--seed", type=int, default=0)
     _execution_options(evaluate)
     evaluate.set_defaults(func=run_evaluate)
+
+    compare = commands.add_parser("compare", help="evaluated identifiers compared on the "
+                                  "same cubes: errors and paired differences")
+    compare.add_argument("directories", type=Path, nargs="+",
+                         help="evaluated identifier folders (the first is the baseline)")
+    compare.add_argument("--json", type=Path, default=None,
+                         help="also write the comparison as JSON here")
+    compare.set_defaults(func=run_compare)
     return parser
 
 
@@ -172,4 +180,19 @@ def run_evaluate(args: argparse.Namespace) -> int:
     print(report.table)
     if not args.quiet:
         print(f"results: {report.out}", file=sys.stderr)
+    return 0
+
+
+def run_compare(args: argparse.Namespace) -> int:
+    from cc_drake.files import write_json_atomic
+    from cc_drake.identify.compare import compare_designs, format_comparison
+
+    labels = [folder.name or str(folder) for folder in args.directories]
+    if len(set(labels)) != len(labels):
+        raise ValueError(f"the folders' names {labels} repeat: give folders of different names")
+    result = compare_designs(dict(zip(labels, args.directories, strict=True)),
+                             baseline=labels[0])
+    print(format_comparison(result))
+    if args.json is not None:
+        write_json_atomic(args.json, result)
     return 0
