@@ -30,7 +30,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["SUMMARY_STRIDE", "NPEResult", "require_sbi", "summaries", "train_and_infer"]
+__all__ = ["SUMMARY_STRIDE", "NPEResult", "SilentTracker", "require_sbi", "summaries",
+           "train_and_infer"]
 
 SUMMARY_STRIDE = 11
 """Every 11th frame of 198: 18 frames."""
@@ -80,7 +81,7 @@ class NPEResult:
     uninformative: bool = False
 
 
-class _NoTracker:
+class SilentTracker:
     """sbi's Tracker protocol doing nothing: by default sbi writes TensorBoard logs into
     ./sbi-logs of the working directory."""
 
@@ -132,7 +133,7 @@ def train_and_infer(theta, x_train, x_test, *, interval, seed: int, samples: int
     x_train, x_test = x_train[:, varying], x_test[:, varying]
     prior = BoxUniform(torch.tensor([float(interval[0])]), torch.tensor([float(interval[1])]))
     inference = NPE(prior=prior, density_estimator=DENSITY_ESTIMATOR,
-                    show_progress_bars=False, tracker=_NoTracker())
+                    show_progress_bars=False, tracker=SilentTracker())
     with contextlib.ExitStack() as stack:
         if quiet:
             stack.enter_context(contextlib.redirect_stdout(io.StringIO()))

@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cc_drake.estimation.baseline import _NoTracker, require_sbi
+from cc_drake.estimation.baseline import SilentTracker, require_sbi
 from cc_drake.files import read_json, write_json_atomic
 
 __all__ = ["Posterior"]
@@ -73,7 +73,7 @@ class Posterior:
                              "never move the cube nor the fingers differently")
         prior = BoxUniform(torch.zeros(NUM_FACTORS), torch.ones(NUM_FACTORS))
         inference = NPE(prior=prior, density_estimator=estimator, show_progress_bars=False,
-                        tracker=_NoTracker())
+                        tracker=SilentTracker())
         with _quiet():
             net = inference.append_simulations(
                 torch.tensor(unit[good], dtype=torch.float32),

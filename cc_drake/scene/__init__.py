@@ -12,7 +12,7 @@
 
 from cc_drake.scene.config import SceneConfig, default_plant_config
 from cc_drake.scene.diagram import CubeScene, add_cube_scene, cube_model_text
-from cc_drake.scene.variation import ARENA_RADIUS, Episode, Variation, _CheckCube  # noqa: F401
+from cc_drake.scene.variation import ARENA_RADIUS, Episode, Variation, check_cube_states
 
 __all__ = [
     "ARENA_RADIUS",
@@ -21,6 +21,7 @@ __all__ = [
     "SceneConfig",
     "Variation",
     "add_cube_scene",
+    "check_cube_states",
     "cube_model_text",
     "default_plant_config",
 ]

@@ -142,7 +142,7 @@ class Variation:
         """The logged episode so far, padded with NaN to 198 frames, and its failure."""
         cube = _Frames(self.cube_logger.FindLog(self.context), CUBE_STATE_SIZE)
         robot = _Frames(self.robot_logger.FindLog(self.context), ROBOT_STATE_SIZE)
-        failure = self._failure or _CheckCube(cube)
+        failure = self._failure or check_cube_states(cube)
         return Episode(cube_states=cube, robot_states=robot, failure=failure)
 
 
@@ -180,7 +180,7 @@ def _Frames(log, size: int) -> np.ndarray:
     return frames
 
 
-def _CheckCube(cube_states: np.ndarray) -> str | None:
+def check_cube_states(cube_states: np.ndarray) -> str | None:
     """Why a logged cube trajectory is physically invalid, or ``None``."""
     if not np.all(np.isfinite(cube_states)):
         frame = int(np.argwhere(~np.isfinite(cube_states))[0, 0])

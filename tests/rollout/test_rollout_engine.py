@@ -65,19 +65,19 @@ def test_a_failing_episode_does_not_stop_the_others(factor_sets, plans, serial_r
 
 
 def test_cube_checks_name_the_failure():
-    from cc_drake.scene import _CheckCube
+    from cc_drake.scene import check_cube_states
 
     states = np.zeros((198, 13))
     states[:, 6] = 0.03
-    assert _CheckCube(states) is None
+    assert check_cube_states(states) is None
     states[50, 6] = -0.01
-    assert "fell through the table at t = 0.204 s" in _CheckCube(states)
+    assert "fell through the table at t = 0.204 s" in check_cube_states(states)
     states[50, 6] = 0.03
     states[60:, 4] = 0.4
-    assert "left the arena" in _CheckCube(states)
+    assert "left the arena" in check_cube_states(states)
     states[60:, 4] = 0.0
     states[70:, 6] = 1.5
-    assert "left the arena at t = 0.284 s" in _CheckCube(states)
+    assert "left the arena at t = 0.284 s" in check_cube_states(states)
 
 
 @pytest.mark.parametrize(
