@@ -13,7 +13,6 @@ from __future__ import annotations
 import argparse
 import math
 import sys
-import zipfile
 from pathlib import Path
 
 
@@ -114,14 +113,9 @@ def run(args: argparse.Namespace) -> int:
 
 def _Recording(args: argparse.Namespace):
     """The recording to run (with --sets / --plans applied); ValueError naming the file
-    for one that is not an .npz archive."""
+    for one that is not a recording (:func:`cc_drake.fidelity.load_recording`)."""
     from cc_drake.fidelity import load_recording
 
-    if args.recording is not None and args.recording.is_file() \
-            and not zipfile.is_zipfile(args.recording):
-        raise ValueError(f"recording {args.recording}: not an .npz recording (not a zip "
-                         "archive: e.g. a text file); give an .npz written by "
-                         "`cc-drake fidelity` (ours.npz) or a recording of the original")
     recording = load_recording(args.recording)
     sets, plans = _Indices(args.sets, "sets"), _Indices(args.plans, "plans")
     if sets is not None or plans is not None:

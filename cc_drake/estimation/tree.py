@@ -226,7 +226,7 @@ def read_tree_config(directory: Path) -> TreeConfig:
         raise FileNotFoundError(f"tree folder {directory} has no config.yaml: not a tree "
                                 "built by `cc-drake estimate build`")
     data = _saved_data(path)
-    if isinstance(data, dict) and "rq" in data and "factor" in data and "depth" not in data:
+    if isinstance(data, dict) and "rq" in data and "depth" not in data:
         raise ValueError(f"{directory} is a results folder of `cc-drake experiment` (its "
                          "config.yaml has rq, cem, scene, ...), not a plan-tree folder; give "
                          "a folder built by `cc-drake estimate build`")

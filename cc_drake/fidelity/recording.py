@@ -121,6 +121,10 @@ def load_recording(path: str | Path | None = None) -> Recording:
     path = Path(DEFAULT_RECORDING if path is None else path)
     if not path.is_file():
         raise FileNotFoundError(f"recording {path}: no such file")
+    if not zipfile.is_zipfile(path):  # numpy would try it as a pickle and say so
+        raise ValueError(f"recording {path}: not an .npz recording (not a zip archive: e.g. "
+                         "a text file); give an .npz written by `cc-drake fidelity` "
+                         "(ours.npz) or a recording of the original")
     try:
         with np.load(path, allow_pickle=False) as data:
             contents = {key: data[key] for key in data.files}

@@ -102,3 +102,10 @@ def test_tiny_real_info_build_through_the_cli(tmp_path):
     built = json.loads((out / "build.json").read_text())
     assert built["design_episodes"] == 40 and built["train_cubes"] == 20
     assert np.load(out / "plans.npy").shape == (1, 6, 9)
+
+
+def test_a_text_file_as_a_recording_is_named(tiny, tmp_path, capsys):
+    (tmp_path / "notes.npz").write_text("not a recording\n")
+    assert main(["identify", "recording", str(tiny.folder), str(tmp_path / "notes.npz")]) == 2
+    error = capsys.readouterr().err
+    assert "not an .npz recording (not a zip archive" in error and "allow_pickle" not in error
