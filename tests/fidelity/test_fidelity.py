@@ -71,7 +71,7 @@ def test_missing_recording_is_a_clear_error(tmp_path, capsys):
 def test_malformed_recordings_name_the_file_and_the_key(tmp_path, shared):
     broken = tmp_path / "broken.npz"
     broken.write_bytes(b"not a zip")
-    with pytest.raises(ValueError, match="broken.npz: not a readable"):
+    with pytest.raises(ValueError, match="broken.npz: not an .npz recording"):
         load_recording(broken)
     arrays = dict(shared)
     del arrays["q"]
