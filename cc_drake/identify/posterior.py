@@ -1,14 +1,22 @@
 """The amortised joint posterior over the five factors: sbi's NPE, trained once.
 
 The parameters are the factors' positions in their ranges, u in [0, 1]^5, under a
-uniform prior (``BoxUniform``); the observation is the summary of the K pushes
+uniform prior (``BoxUniform``). The flow is trained on logit(u), under the uniform
+prior carried to the logit axis (sbi's prior a ``TransformedDistribution`` of the box),
+and its draws are mapped back with the sigmoid, so every draw lies inside the prior's
+support: trained on u itself, 19 % of the held-out cubes of a 300-cube build had draws
+outside [0, 1] that had to be clipped to the edge (a pile of probability there), and
+the 50 % intervals covered 0.57-0.77 instead of 0.5 (0.44-0.68 on the logit axis, the
+error unchanged). The observation is the summary of the K pushes
 (:mod:`cc_drake.identify.summary`). Summary entries constant over the training set are
 dropped (NPE z-scores its inputs) and cubes with a failed push are left out. Training
 and sampling run on one torch thread with fixed seeds, so a build and its answers are
 reproducible; sbi's TensorBoard logging is off (the estimation baseline's tracker).
 
 Files: ``posterior.pt`` (the trained density estimator, ``torch.save``) and
-``posterior.json`` (the kept summary entries, the estimator, epochs, training pairs).
+``posterior.json`` (the kept summary entries, the estimator, epochs, training pairs, and
+``space``: ``logit``; a posterior saved before the logit axis has none and is read as
+trained on u, its draws clipped as they were then).
 """
 
 from __future__ import annotations
@@ -27,6 +35,23 @@ from cc_drake.files import read_json, write_json_atomic
 __all__ = ["Posterior"]
 
 NUM_FACTORS = 5
+_EDGE = 1e-6
+"""u is kept this far inside (0, 1) before the logit."""
+
+
+def _prior(space: str):
+    import torch
+    from sbi.utils import BoxUniform
+    from torch.distributions import SigmoidTransform, TransformedDistribution
+
+    box = BoxUniform(torch.zeros(NUM_FACTORS), torch.ones(NUM_FACTORS))
+    return TransformedDistribution(box, [SigmoidTransform().inv]) if space == "logit" else box
+
+
+def to_logit(unit: np.ndarray) -> np.ndarray:
+    """u in [0, 1] -> logit(u), u first kept _EDGE inside the box."""
+    unit = np.clip(np.asarray(unit, np.float64), _EDGE, 1.0 - _EDGE)
+    return np.log(unit) - np.log1p(-unit)
 
 
 def _quiet():
@@ -58,7 +83,6 @@ class Posterior:
         require_sbi()
         import torch
         from sbi.inference import NPE
-        from sbi.utils import BoxUniform
 
         torch.set_num_threads(1)
         torch.manual_seed(int(seed))
@@ -71,37 +95,40 @@ class Posterior:
         if not keep.any():
             raise ValueError("no summary entry varies over the training cubes: the pushes "
                              "never move the cube nor the fingers differently")
-        prior = BoxUniform(torch.zeros(NUM_FACTORS), torch.ones(NUM_FACTORS))
-        inference = NPE(prior=prior, density_estimator=estimator, show_progress_bars=False,
-                        tracker=SilentTracker())
+        inference = NPE(prior=_prior("logit"), density_estimator=estimator,
+                        show_progress_bars=False, tracker=SilentTracker())
         with _quiet():
             net = inference.append_simulations(
-                torch.tensor(unit[good], dtype=torch.float32),
+                torch.tensor(to_logit(unit[good]), dtype=torch.float32),
                 torch.tensor(x[good][:, keep], dtype=torch.float32),
             ).train(show_train_summary=False)
         summary = inference._summary
-        info = {"estimator": estimator, "train_pairs": int(good.sum()),
+        info = {"estimator": estimator, "space": "logit", "train_pairs": int(good.sum()),
                 "train_failed": int((~good).sum()),
                 "epochs": int(summary["epochs_trained"][-1]),
                 "best_validation_loss": float(summary["best_validation_loss"][-1])}
         return cls(estimator=net.eval(), keep=keep, info=info)
 
-    def _direct(self):
-        import torch
-        from sbi.inference.posteriors import DirectPosterior
-        from sbi.utils import BoxUniform
+    @property
+    def space(self) -> str:
+        """``logit`` (trained on logit(u)), or ``unit`` for a posterior saved before."""
+        return self.info.get("space", "unit")
 
-        prior = BoxUniform(torch.zeros(NUM_FACTORS), torch.ones(NUM_FACTORS))
-        return DirectPosterior(posterior_estimator=self.estimator, prior=prior)
+    def _direct(self):
+        from sbi.inference.posteriors import DirectPosterior
+
+        return DirectPosterior(posterior_estimator=self.estimator, prior=_prior(self.space))
 
     def sample(self, x, count: int = 1000, *, seed: int = 0) -> np.ndarray:
         """(M, count, 5) posterior draws of u for summaries ``x`` (M, F); NaN for rows
         of x with NaN (a failed push).
 
-        The flow's draws are not rejected outside the prior's support (for a summary
-        unlike the training set's, sbi's rejection sampling can accept none and never
-        end: seen on a 200-cube build); a draw outside [0, 1] is clipped to its edge, and
-        ``last_leakage`` (M,) holds the fraction of each cube's draws that were."""
+        The draws are the flow's on the logit axis mapped back with the sigmoid, inside
+        (0, 1) by construction. (For a posterior trained on u itself, saved before, a
+        draw outside [0, 1] is clipped to its edge; sbi's rejection sampling is not used:
+        for a summary unlike the training set's it can accept none and never end.)
+        ``last_leakage`` (M,) holds the fraction of each cube's draws that were outside
+        [0, 1] before the clip (0 on the logit axis)."""
         import torch
 
         torch.set_num_threads(1)
@@ -118,7 +145,9 @@ class Posterior:
                 draws = self._direct().sample_batched(
                     (count,), x=torch.tensor(x[good][:, self.keep], dtype=torch.float32),
                     show_progress_bars=False, reject_outside_prior=False)
-            draws = np.moveaxis(draws.numpy().astype(np.float64), 0, 1)
+            draws = np.moveaxis(draws.detach().numpy().astype(np.float64), 0, 1)
+            if self.space == "logit":
+                draws = 1.0 / (1.0 + np.exp(-draws))
             self.last_leakage[good] = np.mean(np.any((draws < 0) | (draws > 1), axis=2), axis=1)
             out[good] = np.clip(draws, 0.0, 1.0)
         return out

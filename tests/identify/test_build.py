@@ -42,8 +42,8 @@ def test_intervals_cover_at_their_level_and_match_the_known_posterior(built, hel
     inside = np.all((unit > 0.2) & (unit < 0.8), axis=1)
     # the 5-95 % width over 3.29: a Gaussian's standard deviation, robust to the flow's tails
     spread = np.diff(np.quantile(draws[inside], [0.05, 0.95], axis=1), axis=0)[0].mean(0) / 3.29
-    # not overconfident; it is wider than the known one: 0.090-0.107 against 0.035 measured
-    # (docs/identify.md), so no upper bound is asserted
+    # not overconfident; it is wider than the known one: 0.119-0.139 against 0.035 measured
+    # on the logit axis (0.090-0.107 trained on u; docs/identify.md), so no upper bound
     np.testing.assert_array_less(0.7 * NOISE / np.sqrt(CONFIG.pushes), spread)
 
 
