@@ -10,18 +10,35 @@ cell and seed scenario.yaml, iterations.csv, test_scores.json, best_plan.npy (an
 learning_curve.csv, ppo_updates.csv, ppo_summary.json; the paper's recipe's scores,
 rescored_original.json, of experiments/rescore_original.py); the plots' xy_paths.png and search_curve.png.
 ``cc-drake report`` reads the copy as it reads the original (the tables are rebuilt from
-test_scores.json). An existing copy is replaced.
+test_scores.json). An existing copy is replaced, unless ``--merge``: then the folder's
+seeds join the copy's (seeds run in separate folders, e.g. seed 0 first and seeds 1-2
+later, published as one), the two configs must be equal apart from the selection
+(rq, factor, levels, chains, seed, seeds), a seed both hold is taken from the folder,
+and the copy's results.json, results.csv, summary.csv and table.md are rewritten from
+every seed's test_scores.json (its config.yaml's top-level ``seed`` and ``seeds`` then
+say the seeds it holds, when they are consecutive).
+
+    python experiments/publish_results.py results/rq1_seeds_1_2 --merge \
+        --into docs/results/rq1_cem_contact
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import re
 import shutil
 import sys
 from pathlib import Path
 
+import yaml
+
+from cc_drake.experiment.config import run_differences
 from cc_drake.experiment.layout import ResultsPaths, SeedPaths
 from cc_drake.experiment.rescore import RESCORED_NAME
+from cc_drake.experiment.results import write_results
+from cc_drake.experiment.runner import SELECTION_KEYS
+from cc_drake.experiment.seeds import results_row
 
 TOP_FILES = (ResultsPaths.CONFIG, ResultsPaths.VERSIONS, ResultsPaths.RESULTS_JSON,
              ResultsPaths.RESULTS_CSV, ResultsPaths.SUMMARY, ResultsPaths.TABLE)
@@ -55,14 +72,48 @@ def publish(folder: Path, dest: Path) -> Path:
     return target
 
 
+def merge(folder: Path, target: Path) -> Path:
+    """Add ``folder``'s seeds' light files to the published copy ``target`` and rewrite
+    its results files from all its seeds (see the module doc); returns ``target``."""
+    files = light_files(folder)
+    light_files(target)  # a published results folder, or ValueError
+    old, new = (yaml.safe_load(ResultsPaths(f).config.read_text()) for f in (target, folder))
+    differences = run_differences(old, new, ignore=SELECTION_KEYS)
+    if differences:
+        raise ValueError(f"{folder} and {target} ran different configs "
+                         f"({'; '.join(differences)}); only {', '.join(SELECTION_KEYS)} may "
+                         "differ between folders merged into one")
+    for relative in files:
+        if relative.parts[0] == "cells":
+            (target / relative).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(folder / relative, target / relative)
+    rows = [results_row(json.loads(seed.test_scores.read_text()))
+            for seed in ResultsPaths(target).seed_folders() if seed.test_scores.is_file()]
+    rows.sort(key=lambda row: (row["cell"], row["seed"]))
+    write_results(target, rows, rq=new["rq"])
+    seeds = sorted({int(row["seed"]) for row in rows})
+    if seeds == list(range(seeds[0], seeds[0] + len(seeds))):
+        config = ResultsPaths(target).config
+        text = re.sub(r"(?m)^seed: \d+$", f"seed: {seeds[0]}", config.read_text())
+        config.write_text(re.sub(r"(?m)^seeds: \d+$", f"seeds: {len(seeds)}", text))
+    return target
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("folders", nargs="+", type=Path, metavar="DIR")
     parser.add_argument("--dest", type=Path, default=Path("docs/results"))
+    parser.add_argument("--merge", action="store_true",
+                        help="add the folders' seeds to the published copy --into")
+    parser.add_argument("--into", type=Path, default=None,
+                        help="with --merge: the published copy (default DEST/<folder name>)")
     args = parser.parse_args(argv)
     try:
         for folder in args.folders:
-            target = publish(folder, args.dest)
+            if args.merge:
+                target = merge(folder, args.into or args.dest / folder.name)
+            else:
+                target = publish(folder, args.dest)
             print(f"{folder} -> {target} ({len(light_files(target))} files)")
     except ValueError as error:
         print(f"error: {error}", file=sys.stderr)

@@ -42,3 +42,43 @@ def test_a_folder_that_is_not_a_results_folder_is_refused(tmp_path, capsys):
     assert "not a results folder" in capsys.readouterr().err
     with pytest.raises(ValueError, match=str(tmp_path)):
         publish.light_files(tmp_path)
+
+
+DOCS = Path(__file__).resolve().parents[2] / "docs" / "results" / "rq1_cem_contact"
+
+
+def _AsSeed(source: Path, folder: Path, seed: int) -> Path:
+    """A copy of a published folder whose seed 0 folders are seed ``seed``."""
+    import json
+    import shutil
+
+    shutil.copytree(source, folder)
+    for old in sorted(folder.glob("cells/*/seed_0")):
+        new = old.with_name(f"seed_{seed}")
+        old.rename(new)
+        scores = json.loads((new / "test_scores.json").read_text())
+        (new / "test_scores.json").write_text(json.dumps({**scores, "seed": seed}))
+    return folder
+
+
+def test_merge_joins_the_seeds_and_rewrites_the_results(tmp_path, capsys):
+    import csv
+    import json
+
+    publish = _Module()
+    copy = _AsSeed(DOCS, tmp_path / "docs" / "rq1", 0)
+    later = _AsSeed(DOCS, tmp_path / "runs" / "rq1_seed1", 1)
+    assert publish.main([str(later), "--merge", "--into", str(copy)]) == 0
+    rows = json.loads((copy / "results.json").read_text())
+    cells = {row["cell"] for row in rows}
+    assert len(rows) == 2 * len(cells) and {row["seed"] for row in rows} == {0, 1}
+    with open(copy / "summary.csv") as file:
+        assert {row["n_seeds"] for row in csv.DictReader(file)} == {"2"}
+    assert (copy / "cells" / "rq1_mass" / "seed_1" / "best_plan.npy").is_file()
+    assert "\nseed: 0\n" in (copy / "config.yaml").read_text()
+    assert "\nseeds: 2\n" in (copy / "config.yaml").read_text()
+    other = _AsSeed(DOCS, tmp_path / "runs" / "other", 2)
+    config = (other / "config.yaml").read_text()
+    (other / "config.yaml").write_text(config.replace("n_plans: 5", "n_plans: 6"))
+    assert publish.main([str(other), "--merge", "--into", str(copy)]) == 2
+    assert "ran different configs" in capsys.readouterr().err
