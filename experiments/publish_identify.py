@@ -7,12 +7,15 @@ simulated chunks and the trained posterior beside the few files a reader of the 
 needs. This keeps those: config.yaml, versions.json, build.json, plans.npy, the design's
 choice (design/info.json, design/<factor>/search.json), and the evaluation's
 results.json, table.md, per_cube.csv (what ``cc-drake identify compare`` reads) and its
-plots. An existing copy is replaced.
+plots. An existing copy is replaced. The copy's evaluation/results.json names the copy
+as its directory and the recording by its file name (the paths of the machine it ran on
+are not published).
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import shutil
 import sys
 from pathlib import Path
@@ -41,6 +44,13 @@ def publish(folder: Path, dest: Path) -> Path:
     for relative in files:
         (target / relative).parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(folder / relative, target / relative)
+    results = target / "evaluation" / "results.json"
+    if results.is_file():
+        data = json.loads(results.read_text())
+        data["directory"] = str(target)
+        if isinstance(data.get("recording"), dict) and data["recording"].get("source"):
+            data["recording"]["source"] = Path(data["recording"]["source"]).name
+        results.write_text(json.dumps(data, indent=1) + "\n")
     return target
 
 
