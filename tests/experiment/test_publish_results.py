@@ -48,11 +48,14 @@ DOCS = Path(__file__).resolve().parents[2] / "docs" / "results" / "rq1_cem_conta
 
 
 def _AsSeed(source: Path, folder: Path, seed: int) -> Path:
-    """A copy of a published folder whose seed 0 folders are seed ``seed``."""
+    """A copy of a published folder holding only its seed 0 folders, renamed seed ``seed``."""
     import json
     import shutil
 
     shutil.copytree(source, folder)
+    for other in folder.glob("cells/*/seed_*"):
+        if other.name != "seed_0":
+            shutil.rmtree(other)
     for old in sorted(folder.glob("cells/*/seed_0")):
         new = old.with_name(f"seed_{seed}")
         old.rename(new)
