@@ -1,0 +1,12 @@
+pushes: 5
+design: info
+profile: default
+budget: 3000
+seed: 0
+cem_plans: 3
+cem_iterations: 2
+cem_objects: 3
+info_candidates: 8
+info_cubes: 32
+estimator: nsf
+chunk: 50
