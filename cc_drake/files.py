@@ -21,6 +21,7 @@ import numpy as np
 
 __all__ = [
     "WriteError",
+    "copy_files",
     "read_json",
     "write_bytes_atomic",
     "write_csv_atomic",
@@ -106,3 +107,18 @@ def read_json(path: Path, *, what: str) -> Any:
         raise ValueError(
             f"{what} {path} is corrupt ({error}); delete it to redo that part of the run"
         ) from None
+
+
+def copy_files(source: Path, target: Path, relative: Iterable[Path], *,
+               replace: bool = True) -> Path:
+    """Copy the files ``relative`` (paths below ``source``) to the same paths below
+    ``target``; with ``replace`` an existing ``target`` is removed first. Returns target."""
+    import shutil
+
+    source, target = Path(source), Path(target)
+    if replace and target.exists():
+        shutil.rmtree(target)
+    for path in relative:
+        (target / path).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(source / path, target / path)
+    return target

@@ -16,9 +16,10 @@ from __future__ import annotations
 
 import argparse
 import json
-import shutil
 import sys
 from pathlib import Path
+
+from cc_drake.files import copy_files
 
 PATTERNS = ("config.yaml", "versions.json", "build.json", "plans.npy", "design/info.json",
             "design/*/search.json", "evaluation/results.json", "evaluation/table.md",
@@ -37,13 +38,7 @@ def light_files(folder: Path) -> list[Path]:
 
 
 def publish(folder: Path, dest: Path) -> Path:
-    files = light_files(folder)
-    target = dest / folder.name
-    if target.exists():
-        shutil.rmtree(target)
-    for relative in files:
-        (target / relative).parent.mkdir(parents=True, exist_ok=True)
-        shutil.copy2(folder / relative, target / relative)
+    target = copy_files(folder, dest / folder.name, light_files(folder))
     results = target / "evaluation" / "results.json"
     if results.is_file():
         data = json.loads(results.read_text())

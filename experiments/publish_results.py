@@ -27,7 +27,6 @@ from __future__ import annotations
 import argparse
 import json
 import re
-import shutil
 import sys
 from pathlib import Path
 
@@ -39,6 +38,7 @@ from cc_drake.experiment.rescore import RESCORED_NAME
 from cc_drake.experiment.results import write_results
 from cc_drake.experiment.runner import SELECTION_KEYS
 from cc_drake.experiment.seeds import results_row
+from cc_drake.files import copy_files
 
 TOP_FILES = (ResultsPaths.CONFIG, ResultsPaths.VERSIONS, ResultsPaths.RESULTS_JSON,
              ResultsPaths.RESULTS_CSV, ResultsPaths.SUMMARY, ResultsPaths.TABLE)
@@ -62,14 +62,7 @@ def light_files(folder: Path) -> list[Path]:
 
 def publish(folder: Path, dest: Path) -> Path:
     """Copy ``folder``'s light files to ``dest/<folder name>``; returns that folder."""
-    files = light_files(folder)
-    target = dest / folder.name
-    if target.exists():
-        shutil.rmtree(target)
-    for relative in files:
-        (target / relative).parent.mkdir(parents=True, exist_ok=True)
-        shutil.copy2(folder / relative, target / relative)
-    return target
+    return copy_files(folder, dest / folder.name, light_files(folder))
 
 
 def merge(folder: Path, target: Path) -> Path:
@@ -83,10 +76,8 @@ def merge(folder: Path, target: Path) -> Path:
         raise ValueError(f"{folder} and {target} ran different configs "
                          f"({'; '.join(differences)}); only {', '.join(SELECTION_KEYS)} may "
                          "differ between folders merged into one")
-    for relative in files:
-        if relative.parts[0] == "cells":
-            (target / relative).parent.mkdir(parents=True, exist_ok=True)
-            shutil.copy2(folder / relative, target / relative)
+    copy_files(folder, target, [path for path in files if path.parts[0] == "cells"],
+               replace=False)
     rows = [results_row(json.loads(seed.test_scores.read_text()))
             for seed in ResultsPaths(target).seed_folders() if seed.test_scores.is_file()]
     rows.sort(key=lambda row: (row["cell"], row["seed"]))
