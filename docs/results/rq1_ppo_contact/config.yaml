@@ -2,7 +2,7 @@ rq: rq1
 planner: ppo
 profile: default
 seed: 0
-seeds: 1
+seeds: 3
 scene:
   plant:
     time_step: 0.004
