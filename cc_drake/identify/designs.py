@@ -32,16 +32,19 @@ from cc_drake.identify.config import IdentifyConfig
 __all__ = ["design_plans", "info_candidates", "random_plans"]
 
 
+def _uniform_plans(count: int, seed: int, stream: str) -> np.ndarray:
+    rng = np.random.default_rng(derived_seeds(seed, stream)[1])
+    return rng.uniform(-1.0, 1.0, (count, HORIZON, ACTION_DIM))
+
+
 def random_plans(count: int, seed: int) -> np.ndarray:
     """(count, 6, 9) plans uniform in [-1, 1], seeded."""
-    rng = np.random.default_rng(derived_seeds(seed, "identify/random_plans")[1])
-    return rng.uniform(-1.0, 1.0, (count, HORIZON, ACTION_DIM))
+    return _uniform_plans(count, seed, "identify/random_plans")
 
 
 def info_candidates(config: IdentifyConfig) -> np.ndarray:
     """(info_candidates, 6, 9) the info design's candidate plans, uniform in [-1, 1]."""
-    rng = np.random.default_rng(derived_seeds(config.seed, "identify/info_candidates")[1])
-    return rng.uniform(-1.0, 1.0, (config.info_candidates, HORIZON, ACTION_DIM))
+    return _uniform_plans(config.info_candidates, config.seed, "identify/info_candidates")
 
 
 def _info_design(config: IdentifyConfig, out: Path, engines, quiet: bool):

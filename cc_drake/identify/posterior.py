@@ -50,8 +50,9 @@ def _prior(space: str):
 
 def to_logit(unit: np.ndarray) -> np.ndarray:
     """u in [0, 1] -> logit(u), u first kept _EDGE inside the box."""
-    unit = np.clip(np.asarray(unit, np.float64), _EDGE, 1.0 - _EDGE)
-    return np.log(unit) - np.log1p(-unit)
+    from scipy.special import logit
+
+    return logit(np.clip(np.asarray(unit, np.float64), _EDGE, 1.0 - _EDGE))
 
 
 def _quiet():
@@ -147,7 +148,9 @@ class Posterior:
                     show_progress_bars=False, reject_outside_prior=False)
             draws = np.moveaxis(draws.detach().numpy().astype(np.float64), 0, 1)
             if self.space == "logit":
-                draws = 1.0 / (1.0 + np.exp(-draws))
+                from scipy.special import expit
+
+                draws = expit(draws)  # no overflow warning for a far tail
             self.last_leakage[good] = np.mean(np.any((draws < 0) | (draws > 1), axis=2), axis=1)
             out[good] = np.clip(draws, 0.0, 1.0)
         return out
