@@ -44,6 +44,9 @@ def add_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--chain", action="append", default=None, dest="chains",
                         choices=("L", "R"),
                         help="rq2: run only this granularity chain (repeat for both; default both)")
+    parser.add_argument("--cell", action="append", default=None, dest="cells", metavar="NAME",
+                        help="run only this cell of the selection (repeat for several; the "
+                        "scenario's name, e.g. rq5/C6 or rq3/mass/4; paper order kept)")
     parser.add_argument("--profile", default="default",
                         help="quick (CEM 4 plans x 4 iterations, 5+5 objects, 1 seed), default "
                         "(5 x 10, 10+10, 3 seeds) or paper (the paper's CEM: 5 x 100 with "
@@ -118,8 +121,9 @@ def run(args: argparse.Namespace) -> int:
 
     config = resolve_config(
         rq=args.rq, planner=args.planner, profile=args.profile, config_file=args.config_file,
-        factor=args.factor, levels=args.levels, chains=args.chains, seed=args.seed,
-        seeds=args.seeds, n_iterations=args.iterations, n_plans=args.plans, objects=args.objects,
+        factor=args.factor, levels=args.levels, chains=args.chains, cells=args.cells,
+        seed=args.seed, seeds=args.seeds, n_iterations=args.iterations, n_plans=args.plans,
+        objects=args.objects,
     )
     out = args.out
     if out is None:

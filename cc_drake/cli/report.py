@@ -182,7 +182,7 @@ def config_line(result: Any, name: str) -> str:
     time_step = ((config.get("scene") or {}).get("plant") or {}).get("time_step")
     if isinstance(time_step, int | float):
         parts.append(f"time step {1000 * time_step:g} ms")
-    parts += [f"{key} {config[key]}" for key in ("factor", "levels", "chains")
+    parts += [f"{key} {config[key]}" for key in ("factor", "levels", "chains", "cells")
               if config.get(key) is not None]
     cells = {row["cell"] for row in result.rows}
     parts.append(f"{len(result.rows)} finished cell × seed in {len(cells)} cells")

@@ -101,6 +101,8 @@ class ExperimentConfig:
         levels: rq2/rq3 only: run only these levels (0 is the full-range "F" cell), or
             None for all the paper ran.
         chains: rq2 only: run only these chains ("L", "R"), or None for both.
+        cells: run only these of the cells the selection above gives (scenario names,
+            e.g. ``rq5/C6``), still in the paper's order; None for all of them.
         seed, seeds: experiment seeds ``seed, seed + 1, ..., seed + seeds - 1``.
         scene: how every variation of the run is simulated (search, test, replay).
         cem: CEM's settings; its seed is derived per cell and seed.
@@ -115,6 +117,7 @@ class ExperimentConfig:
     factor: Optional[str] = None  # noqa: UP045 (Drake's typed YAML reads Optional)
     levels: Optional[list[int]] = None  # noqa: UP045
     chains: Optional[list[str]] = None  # noqa: UP045
+    cells: Optional[list[str]] = None  # noqa: UP045
     seed: int = 0
     seeds: int = 3
     scene: SceneConfig = dataclasses.field(default_factory=SceneConfig)
@@ -152,7 +155,7 @@ class ExperimentConfig:
                      f"objects.{name} = {counts!r} is invalid: must be two integers >= 1")
         _require(sum(self.objects.eval) >= 3 and sum(self.objects.test) >= 3,
                  "objects: the eval and test sets need at least 3 objects (silhouette)")
-        self.scenarios()  # unknown factor, levels or chains
+        self.scenarios()  # unknown factor, levels, chains or cells
 
     @property
     def experiment_seeds(self) -> list[int]:
@@ -163,7 +166,15 @@ class ExperimentConfig:
         """The cells of this run: the research question's scenarios, paper order."""
         from cc_drake.scenarios import scenarios_for
 
-        return scenarios_for(self.rq, self.factor, levels=self.levels, chains=self.chains)
+        chosen = scenarios_for(self.rq, self.factor, levels=self.levels, chains=self.chains)
+        if self.cells is None:
+            return chosen
+        _require(len(self.cells) > 0, "cells [] is invalid: give at least one cell, or none")
+        names = [scenario.name for scenario in chosen]
+        for cell in self.cells:
+            _require(cell in names, f"cell {cell!r} is not a cell of this run; choose from "
+                     f"{', '.join(names)}")
+        return [scenario for scenario in chosen if scenario.name in self.cells]
 
     def make_scorer(self):
         """A fresh :class:`cc_drake.scoring.Scorer` with these settings."""
@@ -208,6 +219,7 @@ def resolve_config(
     factor: Optional[str] = None,  # noqa: UP045
     levels: Optional[list[int]] = None,  # noqa: UP045
     chains: Optional[list[str]] = None,  # noqa: UP045
+    cells: Optional[list[str]] = None,  # noqa: UP045
     seed: Optional[int] = None,  # noqa: UP045
     seeds: Optional[int] = None,  # noqa: UP045
     n_iterations: Optional[int] = None,  # noqa: UP045
@@ -233,9 +245,10 @@ def resolve_config(
         config = load_config(config_file, defaults=config)
         config.rq, config.planner = rq, planner
     for name, value in (("factor", factor), ("levels", levels), ("chains", chains),
-                        ("seed", seed), ("seeds", seeds)):
+                        ("cells", cells), ("seed", seed), ("seeds", seeds)):
         if value is not None:
-            setattr(config, name, list(value) if name in ("levels", "chains") else value)
+            listed = name in ("levels", "chains", "cells")
+            setattr(config, name, list(value) if listed else value)
     if n_plans is not None or n_iterations is not None:
         config.cem = dataclasses.replace(
             config.cem,

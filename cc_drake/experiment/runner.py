@@ -21,7 +21,7 @@ killed just before it) is read file by file and then adopted, or recomputed. An
 unfinished seed resumes from its checkpoint.
 
 ``reuse``: other results folders of the same config, apart from the selection (rq,
-factor, levels, chains, seed, seeds) and the unused planner's section. A cell x seed this run needs that one of them has
+factor, levels, chains, cells, seed, seeds) and the unused planner's section. A cell x seed this run needs that one of them has
 finished is copied instead of run: the same cell name and seed derive the same objects
 and planner seed, so the copy is what this run would compute (RQ2's and RQ3's F rows
 are RQ1 cells; seeds run in separate folders join one table). With ``reuse_only`` nothing
@@ -73,7 +73,7 @@ from cc_drake.files import (
 
 __all__ = ["ExperimentReport", "run_experiment", "work_items"]
 
-SELECTION_KEYS = ("rq", "factor", "levels", "chains", "seed", "seeds")
+SELECTION_KEYS = ("rq", "factor", "levels", "chains", "cells", "seed", "seeds")
 
 
 @dataclass(frozen=True)

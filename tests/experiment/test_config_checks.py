@@ -94,3 +94,10 @@ def test_bad_fidelity_options_are_named(tmp_path, capsys):
     assert main(["fidelity", "--plot-plans", "-1", "--out", str(tmp_path / "out")]) == 2
     assert "--plot-plans must be >= 0, got -1" in capsys.readouterr().err
     assert not (tmp_path / "out").exists()
+
+
+def test_an_unknown_cell_is_refused_before_any_file(tmp_path, capsys):
+    out = tmp_path / "out"
+    assert main(["experiment", "rq5", "--cell", "rq5/C9", "--out", str(out)]) != 0
+    assert "cell 'rq5/C9' is not a cell of this run" in capsys.readouterr().err
+    assert not out.exists()

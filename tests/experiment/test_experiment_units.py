@@ -63,6 +63,28 @@ def test_config_round_trips_through_drakes_typed_yaml(tmp_path):
     assert again.to_dict() == yaml.safe_load(path.read_text())
 
 
+def test_cells_select_named_cells_in_the_papers_order(tmp_path):
+    config = resolve_config(rq="rq5", cells=["rq5/C6", "rq5/C2"], seeds=1)
+    assert [scenario.name for scenario in config.scenarios()] == ["rq5/C2", "rq5/C6"]
+    path = tmp_path / "config.yaml"
+    path.write_text(config.to_yaml())
+    assert load_config(path).cells == ["rq5/C6", "rq5/C2"]
+    narrowed = resolve_config(rq="rq3", levels=[4], cells=["rq3/spinning_friction/4"])
+    assert [scenario.name for scenario in narrowed.scenarios()] == ["rq3/spinning_friction/4"]
+    assert "cells" not in resolve_config(rq="rq5").to_yaml()  # folders of before read alike
+
+
+@pytest.mark.parametrize(("cells", "message"), [
+    (["rq5/C7"], "cell 'rq5/C7' is not a cell of this run; choose from rq5/C1, "),
+    (["rq3/mass/3"], "cell 'rq3/mass/3' is not a cell of this run; choose from rq3/mass/4,"),
+    ([], "cells [] is invalid"),
+])
+def test_a_cell_outside_the_selection_is_refused_naming_it(cells, message):
+    rq = "rq3" if cells and cells[0].startswith("rq3") else "rq5"
+    with pytest.raises(ValueError, match=re.escape(message)):
+        resolve_config(rq=rq, levels=[4] if rq == "rq3" else None, cells=cells)
+
+
 def test_a_config_file_overlays_the_profile(tmp_path):
     path = tmp_path / "overlay.yaml"
     path.write_text("scene:\n  plant:\n    time_step: 0.001\ncem:\n  n_iterations: 7\n")
