@@ -1,0 +1,3 @@
+scene:
+  plant:
+    time_step: 0.001
