@@ -1,6 +1,6 @@
 """How far the best plans of a results folder slide and turn their test cubes.
 
-Behind the RQ4 and RQ5 paragraphs of docs/results.md: with spinning friction as the main
+Behind the RQ4 and RQ5 paragraphs of docs/results_2ms.md: with spinning friction as the main
 factor the plans found split the cubes by the other factors that vary. For every cell and
 seed of a results folder, the seed's test objects are drawn again from its
 ``scenario.yaml`` (the runner's own objects), the best plan is simulated on each with the
