@@ -20,6 +20,15 @@ say the seeds it holds, when they are consecutive).
 
     python experiments/publish_results.py results/rq1_seeds_1_2 --merge \
         --into docs/results/rq1_cem_contact
+
+An RQ1 folder merged into an RQ2 or RQ3 copy gives it its F rows, as ``cc-drake
+experiment --reuse`` does for full folders (the F row of RQ2 and RQ3 is RQ1's cell of the
+same seed): only the RQ1 cells of the copy's factor selection are taken, and level 0
+joins the copy's ``levels`` when it names them. This is how a published RQ1 folder (whose
+test trajectories are left out, so the runner cannot reuse it) joins the G rows of RQ3:
+
+    python experiments/publish_results.py docs/results/rq1_cem_contact --merge \
+        --into docs/results/rq3_cem_contact
 """
 
 from __future__ import annotations
@@ -38,6 +47,7 @@ from cc_drake.experiment.rescore import RESCORED_NAME
 from cc_drake.experiment.results import write_results
 from cc_drake.experiment.runner import SELECTION_KEYS
 from cc_drake.experiment.seeds import results_row
+from cc_drake.factors import FACTOR_NAMES
 from cc_drake.files import copy_files
 
 TOP_FILES = (ResultsPaths.CONFIG, ResultsPaths.VERSIONS, ResultsPaths.RESULTS_JSON,
@@ -46,6 +56,7 @@ SEED_FILES = (SeedPaths.SCENARIO, SeedPaths.ITERATIONS, SeedPaths.TEST_SCORES,
               SeedPaths.BEST_PLAN, "learning_curve.csv", "ppo_updates.csv", "ppo_summary.json",
               RESCORED_NAME)
 PLOT_FILES = ("xy_paths.png", "search_curve.png")
+F_ROW_QUESTIONS = ("rq2", "rq3")
 
 
 def light_files(folder: Path) -> list[Path]:
@@ -76,17 +87,35 @@ def merge(folder: Path, target: Path) -> Path:
         raise ValueError(f"{folder} and {target} ran different configs "
                          f"({'; '.join(differences)}); only {', '.join(SELECTION_KEYS)} may "
                          "differ between folders merged into one")
-    copy_files(folder, target, [path for path in files if path.parts[0] == "cells"],
-               replace=False)
+    cells = [path for path in files if path.parts[0] == "cells"]
+    f_rows = new["rq"] == "rq1" and old["rq"] in F_ROW_QUESTIONS
+    if f_rows:
+        wanted = {f"rq1_{factor}" for factor in
+                  ([old["factor"]] if old.get("factor") else FACTOR_NAMES)}
+        cells = [path for path in cells if path.parts[1] in wanted]
+        cells += [path for path in files if path.parts[0] == "plots"
+                  and len(path.parts) > 2 and path.parts[1] in wanted]
+    elif new["rq"] != old["rq"]:
+        raise ValueError(f"{folder} is {new['rq']}'s and {target} {old['rq']}'s: only seeds "
+                         "of the same research question, or RQ1's F rows into RQ2 or RQ3, "
+                         "merge")
+    if not cells:
+        raise ValueError(f"{folder} holds no cell that {target} reports")
+    copy_files(folder, target, cells, replace=False)
     rows = [results_row(json.loads(seed.test_scores.read_text()))
             for seed in ResultsPaths(target).seed_folders() if seed.test_scores.is_file()]
     rows.sort(key=lambda row: (row["cell"], row["seed"]))
-    write_results(target, rows, rq=new["rq"])
+    write_results(target, rows, rq=old["rq"])
+    config = ResultsPaths(target).config
+    text = config.read_text()
     seeds = sorted({int(row["seed"]) for row in rows})
     if seeds == list(range(seeds[0], seeds[0] + len(seeds))):
-        config = ResultsPaths(target).config
-        text = re.sub(r"(?m)^seed: \d+$", f"seed: {seeds[0]}", config.read_text())
-        config.write_text(re.sub(r"(?m)^seeds: \d+$", f"seeds: {len(seeds)}", text))
+        text = re.sub(r"(?m)^seed: \d+$", f"seed: {seeds[0]}", text)
+        text = re.sub(r"(?m)^seeds: \d+$", f"seeds: {len(seeds)}", text)
+    if f_rows and isinstance(old.get("levels"), list) and 0 not in old["levels"]:
+        levels = ", ".join(str(level) for level in sorted({0, *old["levels"]}))
+        text = re.sub(r"(?m)^levels: .*$", f"levels: [{levels}]", text)
+    config.write_text(text)
     return target
 
 

@@ -85,3 +85,33 @@ def test_merge_joins_the_seeds_and_rewrites_the_results(tmp_path, capsys):
     (other / "config.yaml").write_text(config.replace("n_plans: 5", "n_plans: 6"))
     assert publish.main([str(other), "--merge", "--into", str(copy)]) == 2
     assert "ran different configs" in capsys.readouterr().err
+
+
+RQ3_2MS = DOCS.parent / "rq3_cem_default"
+RQ1_2MS = DOCS.parent / "rq1_cem_default"
+
+
+def test_an_rq1_folder_merged_into_an_rq3_copy_gives_it_its_f_rows(tmp_path, capsys):
+    import json
+    import shutil
+
+    publish = _Module()
+    copy = tmp_path / "docs" / "rq3"
+    shutil.copytree(RQ3_2MS, copy)
+    for cell in [*copy.glob("cells/rq1_*"), *copy.glob("plots/rq1_*")]:
+        shutil.rmtree(cell)
+    config = (copy / "config.yaml").read_text()
+    (copy / "config.yaml").write_text(config.replace("profile: default\n",
+                                                     "profile: default\nlevels: [4]\n"))
+    assert publish.main([str(RQ1_2MS), "--merge", "--into", str(copy)]) == 0
+    rows = json.loads((copy / "results.json").read_text())
+    f_rows = sorted((row["cell"], row["seed"]) for row in rows if row["cell"].startswith("rq1/"))
+    assert f_rows == [(f"rq1/{factor}", seed) for factor in
+                      ("gravity", "lateral_friction", "mass", "size", "spinning_friction")
+                      for seed in (0, 1, 2)]
+    assert "\nlevels: [0, 4]\n" in (copy / "config.yaml").read_text()
+    assert (copy / "plots" / "rq1_mass" / "xy_paths.png").is_file()
+    assert "| F |" in (copy / "table.md").read_text()
+    rq5 = DOCS.parent / "rq5_cem_default"
+    assert publish.main([str(rq5), "--merge", "--into", str(copy)]) == 2
+    assert "only seeds of the same research question" in capsys.readouterr().err
