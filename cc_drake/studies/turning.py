@@ -12,7 +12,11 @@ folder's scene config, and per cube two numbers are taken from the logged cube s
   defined for a cube that tips over as well (a heading would not be).
 
 Per cell: the correlation of the displacement with every factor the test set varies, and
-the median turn of each group of the main factor. A results copy under ``docs/results/``
+the median turn of each group of the main factor. And, without simulating, how densely the
+search's eval cubes sample the boundary between the groups of the main factor: the *eval
+gap*, the interval between the highest eval cube of the lower group and the lowest of the
+upper group (no eval cube tells the search where in it the plan splits the cubes), and how
+many test cubes fall in it. A results copy under ``docs/results/``
 (no trajectories) is enough: the study needs ``config.yaml``, ``scenario.yaml``,
 ``best_plan.npy`` and ``test_scores.json``.
 """
@@ -47,7 +51,8 @@ def run_turning_check(result_dir, *, cells=None) -> list[dict]:
         ``r_displacement`` (factor -> Pearson r of displacement with the factor, for the
         factors the test set varies), ``turn_deg`` ((group 0, group 1) median turn), and
         ``r_turn`` (Pearson r of the turn with the main factor; None for an RQ5 cell that
-        clusters by two factors).
+        clusters by two factors), ``eval_gap`` ((low, high) of :func:`eval_gap` on the
+        main factor; None without one) and ``test_in_gap`` (the test cubes inside it).
     """
     from cc_drake.experiment.config import load_config
     from cc_drake.experiment.layout import ResultsPaths
@@ -62,7 +67,8 @@ def run_turning_check(result_dir, *, cells=None) -> list[dict]:
         scores = json.loads(seed.test_scores.read_text())
         scenario = read_scenario(seed.scenario)
         main, clustered = clustered_factor(scenario, scores["factor"])
-        test = sample_object_sets(scenario).test
+        sets = sample_object_sets(scenario)
+        test = sets.test
         plan = np.load(seed.best_plan)
         displacement, turn = [], []
         for factors in test.factors:
@@ -74,15 +80,34 @@ def run_turning_check(result_dir, *, cells=None) -> list[dict]:
         displacement, turn = np.asarray(displacement), np.asarray(turn)
         labels = np.asarray(test.labels)
         varied = [name for i, name in enumerate(FACTOR_NAMES) if np.ptp(values[:, i]) > 0]
+        gap = None if main is None else eval_gap(sets.eval, main)
+        column = None if main is None else values[:, FACTOR_NAMES.index(main)]
         rows.append({
             "cell": seed.cell_folder, "seed": seed.path.name, "factor": clustered,
             "f1": scores["f1"], "displacement_m": float(np.median(displacement)),
             "r_displacement": {name: _pearson(displacement, values[:, FACTOR_NAMES.index(name)])
                                for name in varied},
             "turn_deg": tuple(float(np.median(turn[labels == g])) for g in (0, 1)),
-            "r_turn": None if main is None else _pearson(turn, values[:, FACTOR_NAMES.index(main)]),
+            "r_turn": None if main is None else _pearson(turn, column),
+            "eval_gap": gap,
+            "test_in_gap": None if gap is None else int(np.sum((column > gap[0])
+                                                               & (column < gap[1]))),
         })
     return rows
+
+
+def eval_gap(objects, factor: str) -> tuple[float, float]:
+    """The interval of ``factor`` between the two groups' eval cubes nearest each other.
+
+    ``objects``: a labelled object set (the eval set); the group of the lower median is
+    the lower group. Returns (the lower group's highest value, the upper group's lowest);
+    low > high when the groups' values overlap. For gravity the values are the signed
+    accelerations, so the "lower" group is the one of the stronger pull.
+    """
+    values = objects.values()[:, FACTOR_NAMES.index(factor)]
+    labels = np.asarray(objects.labels)
+    groups = sorted((values[labels == g] for g in (0, 1)), key=np.median)
+    return float(groups[0].max()), float(groups[1].min())
 
 
 def clustered_factor(scenario, recorded: str = "") -> tuple[str | None, str]:
@@ -117,12 +142,22 @@ def format_turning_rows(rows) -> str:
         return "—" if value is None else f"{value:+.2f}"
 
     lines = ["| cell | seed | test F1 | median displacement (cm) | r(displacement, factor) "
-             "| median turn, group 0 / 1 (deg) | r(turn, main factor) |",
-             "|---|---|---|---|---|---|---|"]
+             "| median turn, group 0 / 1 (deg) | r(turn, main factor) | eval gap "
+             "| test cubes in it |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for row in rows:
         correlations = ", ".join(f"{name} {r(value)}" for name, value in row["r_displacement"].items())
         low, high = row["turn_deg"]
         lines.append(f"| {row['cell']} | {row['seed']} | {row['f1']:.2f} | "
                      f"{100 * row['displacement_m']:.1f} | {correlations} | "
-                     f"{low:.1f} / {high:.1f} | {r(row['r_turn'])} |")
+                     f"{low:.1f} / {high:.1f} | {r(row['r_turn'])} | "
+                     f"{_gap(row.get('eval_gap'))} | {_count(row.get('test_in_gap'))} |")
     return "\n".join(lines) + "\n"
+
+
+def _gap(gap) -> str:
+    return "—" if gap is None else f"{gap[0]:.4g} – {gap[1]:.4g}"
+
+
+def _count(count) -> str:
+    return "—" if count is None else str(count)

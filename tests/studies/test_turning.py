@@ -32,6 +32,10 @@ def test_the_check_reproduces_the_runners_test_cubes_and_reports_each_cell(tiny_
     assert row["displacement_m"] == pytest.approx(np.median(moved), abs=1e-12)
     assert list(row["r_displacement"]) == ["mass"]  # the one factor rq1/mass varies
     assert len(row["turn_deg"]) == 2 and min(row["turn_deg"]) >= 0.0
+    low, high = row["eval_gap"]  # rq1/mass: 0.1733 to 0.3367 apart, so the gap spans that
+    assert low <= 0.1733 < 0.3367 <= high
+    mass = np.load(seed_dir / "test_factors.npy")[:, 0]
+    assert row["test_in_gap"] == np.sum((mass > low) & (mass < high))
     assert "| rq1_mass | seed_0 |" in format_turning_rows([row])
 
 
@@ -54,3 +58,21 @@ def test_an_rq5_cell_clusters_by_the_factors_its_groups_differ_in():
     assert clustered_factor(get_scenario("rq5/C1")) == ("gravity", "gravity")
     assert clustered_factor(get_scenario("rq5/C4")) == (None, "lateral_friction+spinning_friction")
     assert clustered_factor(get_scenario("rq1/mass"), "mass") == ("mass", "mass")
+
+
+def test_the_eval_gap_is_the_interval_no_eval_cube_of_either_group_falls_in():
+    from cc_drake.scenarios import get_scenario, sample_object_sets
+    from cc_drake.studies.turning import eval_gap
+
+    scenario = get_scenario("rq3/spinning_friction/4")
+    sets = sample_object_sets(scenario, seed=3)
+    values = sets.eval.values()[:, 3]
+    labels = np.asarray(sets.eval.labels)
+    low, high = eval_gap(sets.eval, "spinning_friction")
+    assert low == values[labels == 0].max() and high == values[labels == 1].min()
+    assert low < high and not np.any((values > low) & (values < high))
+    # gravity: the group of the stronger pull has the lower (more negative) values
+    gravity = sample_object_sets(get_scenario("rq1/gravity"), seed=0).eval
+    g_low, g_high = eval_gap(gravity, "gravity")
+    g = gravity.values()[:, 4]
+    assert g_low == g[g < -6].max() and g_high == g[g > -6].min()
