@@ -41,10 +41,16 @@ from cc_drake.scenarios import RESEARCH_QUESTIONS
 
 __all__ = ["DEFAULT_EPISODE_SECONDS", "Part", "Price", "plan_programme", "price"]
 
-DEFAULT_EPISODE_SECONDS = 0.16
-"""Wall seconds per episode on this 2-core machine with 2 rollout workers, measured on the
-committed ``docs/results/rq1_cem_default`` (15 seeds of 2 040 episodes, 5.6 min each, build
-and test included); used to price a programme whose folder holds no finished seed yet."""
+DEFAULT_EPISODE_SECONDS = 0.096
+"""Wall seconds per episode of one run alone on this 2-core machine with the default 2
+threaded rollout workers, on the contact scene (4 ms); used to price a programme whose
+folder holds no finished seed yet. Derived, before any programme ran on that scene, from
+12 CEM cells x seeds of 2 040 episodes (RQ5's six cells and RQ3's five G rows at seed 0,
+RQ3's mass G row at seed 1; published in ``docs/results/rq5_cem_contact`` and
+``rq3_cem_contact``: median 293 s, build and test included) that ran two at a time, one core each: 0.144 s per episode on one core, divided
+by the 1.49x that 2 threaded workers give over 1 in ``docs/bench_rollout.json``. (The
+previous scene's figure, 0.16 s, was measured on ``docs/results/rq1_cem_default``; at a
+2 ms step it simulates twice the steps.)"""
 CONTROLS = ("random", "ppo-frozen")
 OTHER_LEVELS = {"rq2": [1, 2, 3, 4, 5], "rq3": [1, 2, 3]}
 PAPER_LEVELS = {"rq2": [0, 6], "rq3": [0, 4]}
@@ -81,8 +87,8 @@ class Price:
         """A few lines: the programme's size, what is left, at what cost."""
         source = (f"{self.episode_seconds:.3f} s per episode measured on the {self.measured_on} "
                   "seeds this folder holds" if self.measured_on else
-                  f"{self.episode_seconds:.3f} s per episode (measured on this machine's "
-                  "committed RQ1 runs; this folder holds no finished seed yet)")
+                  f"{self.episode_seconds:.3f} s per episode (this machine's default, "
+                  "DEFAULT_EPISODE_SECONDS; this folder holds no finished seed yet)")
         lines = [f"programme: {self.items + self.items_done} cells x seeds, "
                  f"{self.items_done} done, {self.items} to run: {self.episodes} episodes, "
                  f"about {self.hours:.1f} h at {source}"]
