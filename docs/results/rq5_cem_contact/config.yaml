@@ -2,7 +2,7 @@ rq: rq5
 planner: cem
 profile: default
 seed: 0
-seeds: 1
+seeds: 3
 scene:
   plant:
     time_step: 0.004
