@@ -98,13 +98,17 @@ def _mean(values: Sequence[float]) -> float:
 def like_with_like_markdown(folders: Sequence[Any]) -> str:
     """A section comparing, per cell and planner, our clustering score with the paper's
     recipe on the same trajectories and with the paper's value; "" when no seed of the
-    folders has ``rescored_original.json``."""
+    folders has ``rescored_original.json``. A cell and planner shown once: the first
+    folder's (the F rows an RQ2 or RQ3 folder copies from RQ1 are not shown twice)."""
     from cc_drake.experiment.intervals import mean_interval
     from cc_drake.experiment.paper import paper_values
 
-    rows = []
+    rows, seen = [], set()
     for folder in folders:
         for cell in dict.fromkeys(row["cell"] for row in folder.rows):
+            if (cell, folder.planner) in seen:
+                continue  # e.g. RQ3's F rows: RQ1's cells, copied into the RQ3 folder
+            seen.add((cell, folder.planner))
             files = sorted(ResultsPaths(folder.path).cell(cell).glob(f"seed_*/{RESCORED_NAME}"))
             if not files:
                 continue

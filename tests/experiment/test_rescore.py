@@ -49,6 +49,9 @@ def test_rescoring_reproduces_our_scores_and_adds_the_papers_recipe(tmp_path, mo
     assert line.startswith(f"| `rq1/mass` | CEM | 1 (1) | {recorded['silhouette']:.3f} | "
                            f"{results['published']['original']['silhouette']:.3f} [—] |")
     assert line.endswith("| 0.909 | — |")
+    # a second folder holding the same cell (RQ3's copy of RQ1's F row) adds no row
+    twice = like_with_like_markdown([read_results_folder(published)] * 2)
+    assert sum(line.startswith("| `rq1/mass` |") for line in twice.splitlines()) == 1
 
 
 def test_no_rescored_seed_no_section(tmp_path):
