@@ -41,16 +41,15 @@ from cc_drake.scenarios import RESEARCH_QUESTIONS
 
 __all__ = ["DEFAULT_EPISODE_SECONDS", "Part", "Price", "plan_programme", "price"]
 
-DEFAULT_EPISODE_SECONDS = 0.096
-"""Wall seconds per episode of one run alone on this 2-core machine with the default 2
-threaded rollout workers, on the contact scene (4 ms); used to price a programme whose
-folder holds no finished seed yet. Derived, before any programme ran on that scene, from
-12 CEM cells x seeds of 2 040 episodes (RQ5's six cells and RQ3's five G rows at seed 0,
-RQ3's mass G row at seed 1; published in ``docs/results/rq5_cem_contact`` and
-``rq3_cem_contact``: median 293 s, build and test included) that ran two at a time, one core each: 0.144 s per episode on one core, divided
-by the 1.49x that 2 threaded workers give over 1 in ``docs/bench_rollout.json``. (The
-previous scene's figure, 0.16 s, was measured on ``docs/results/rq1_cem_default``; at a
-2 ms step it simulates twice the steps.)"""
+DEFAULT_EPISODE_SECONDS = 0.075
+"""Wall seconds per episode of a programme run alone on this 2-core machine with the
+default 2 threaded rollout workers, on the contact scene (4 ms); used to price a programme
+whose folder holds no finished seed yet. Measured: ``cc-drake paper --rq rq5 --planners ppo
+--seeds 3`` ran its 37 440 episodes in 46.9 min, 0.0751 s each, build, scoring, test and
+report included (``docs/results/rq5_ppo_contact/paper_timing.json``). The figure fixed
+before that run, 0.096 s (derived from CEM cells run two at a time and the thread scaling
+of ``docs/bench_rollout.json``), priced it 28 % high; the previous 2 ms scene's, 0.16 s,
+would have priced it 113 % high."""
 CONTROLS = ("random", "ppo-frozen")
 OTHER_LEVELS = {"rq2": [1, 2, 3, 4, 5], "rq3": [1, 2, 3]}
 PAPER_LEVELS = {"rq2": [0, 6], "rq3": [0, 4]}
