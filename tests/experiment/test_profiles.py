@@ -64,13 +64,16 @@ def test_a_profile_is_a_fresh_config_each_time():
 @pytest.mark.parametrize("path", sorted((ROOT / "docs").rglob("config.yaml")),
                          ids=lambda p: str(p.relative_to(ROOT)))
 def test_every_committed_config_still_loads(path):
-    """Results folders, plan trees and identifier builds each with its own reader."""
+    """Results folders, plan trees, identifier builds and fidelity diagnostics (a scene
+    section for `cc-drake fidelity --config`) each with its own reader."""
     from cc_drake.estimation.tree import read_tree_config
     from cc_drake.identify.build import read_config
 
     text = path.read_text()
     if text.startswith("rq:"):
         assert load_config(path).rq in path.parent.name
+    elif text.startswith("scene:"):  # read as `cc-drake fidelity --config` reads it
+        assert load_config(path).scene.plant.time_step > 0
     elif "depth:" in text:
         assert read_tree_config(path.parent).factor in path.parent.name
     else:
