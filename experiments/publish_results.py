@@ -42,13 +42,13 @@ from pathlib import Path
 import yaml
 
 from cc_drake.experiment.config import run_differences
-from cc_drake.experiment.layout import ResultsPaths, SeedPaths
+from cc_drake.experiment.layout import ResultsPaths, SeedPaths, cell_folder_name
 from cc_drake.experiment.rescore import RESCORED_NAME
 from cc_drake.experiment.results import write_results
 from cc_drake.experiment.runner import SELECTION_KEYS
 from cc_drake.experiment.seeds import results_row
-from cc_drake.factors import FACTOR_NAMES
 from cc_drake.files import copy_files
+from cc_drake.scenarios import scenarios_for
 
 TOP_FILES = (ResultsPaths.CONFIG, ResultsPaths.VERSIONS, ResultsPaths.RESULTS_JSON,
              ResultsPaths.RESULTS_CSV, ResultsPaths.SUMMARY, ResultsPaths.TABLE)
@@ -90,8 +90,8 @@ def merge(folder: Path, target: Path) -> Path:
     cells = [path for path in files if path.parts[0] == "cells"]
     f_rows = new["rq"] == "rq1" and old["rq"] in F_ROW_QUESTIONS
     if f_rows:
-        wanted = {f"rq1_{factor}" for factor in
-                  ([old["factor"]] if old.get("factor") else FACTOR_NAMES)}
+        wanted = {cell_folder_name(scenario.name) for scenario in
+                  scenarios_for(old["rq"], old.get("factor"), levels=[0])}
         cells = [path for path in cells if path.parts[1] in wanted]
         cells += [path for path in files if path.parts[0] == "plots"
                   and len(path.parts) > 2 and path.parts[1] in wanted]

@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from cc_drake.episode import CUBE_POSITION, CUBE_QUATERNION
+from cc_drake.studies.turning import rotation_radians
 
 __all__ = ["LEVER", "orientation_rescore", "turn_channel", "with_turn"]
 
@@ -33,8 +34,7 @@ def turn_channel(cube_states: np.ndarray, lever: float = LEVER) -> np.ndarray:
     ``cube_states``: (N, T, 13) cube states (quaternion wxyz first)."""
     q = np.asarray(cube_states, dtype=float)[..., CUBE_QUATERNION]
     q = q / np.linalg.norm(q, axis=-1, keepdims=True)
-    dot = np.abs(np.sum(q * q[:, :1], axis=-1))
-    return 2.0 * np.arccos(np.clip(dot, 0.0, 1.0)) * lever
+    return rotation_radians(q[:, :1], q) * lever
 
 
 def with_turn(cube_states: np.ndarray, lever: float = LEVER) -> np.ndarray:

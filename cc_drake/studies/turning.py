@@ -31,10 +31,17 @@ from cc_drake.episode import CUBE_POSITION, CUBE_QUATERNION
 from cc_drake.factors import FACTOR_NAMES
 
 
+def rotation_radians(q_first: np.ndarray, q_last: np.ndarray) -> np.ndarray:
+    """The angle (rad, 0-pi) of the rotation between unit quaternions (wxyz, last axis),
+    elementwise over any leading axes (q and -q are the same orientation)."""
+    dot = np.abs(np.sum(np.asarray(q_first, dtype=float) * np.asarray(q_last, dtype=float),
+                        axis=-1))
+    return 2.0 * np.arccos(np.minimum(1.0, dot))
+
+
 def rotation_degrees(q_first: np.ndarray, q_last: np.ndarray) -> float:
     """The angle (degrees, 0-180) of the rotation between two unit quaternions (wxyz)."""
-    dot = abs(float(np.dot(np.asarray(q_first, dtype=float), np.asarray(q_last, dtype=float))))
-    return float(np.degrees(2.0 * np.arccos(min(1.0, dot))))
+    return float(np.degrees(rotation_radians(q_first, q_last)))
 
 
 def run_turning_check(result_dir, *, cells=None) -> list[dict]:
