@@ -33,6 +33,9 @@ Context exists (:mod:`cc_drake.scene.friction`); spinning friction is built into
 table model's gains, or is the per-contact system's default parameters; the start
 pose is the plant's default positions and the cube's default floating-base pose.
 ``diagram.SetDefaultContext(context)`` puts a used Context back to the variation.
+:meth:`CubeScene.SetFactors` makes a built scene another cube's (the Context's mass,
+size, friction and start pose; the plant's gravity and the spinning gains), with the
+episodes of a scene built for it.
 
 ``prefinalize`` adds one's own models before the plant is finalized: it is called
 with the scene's ``Parser`` (``parser.plant()``, ``parser.scene_graph()``,
@@ -75,7 +78,10 @@ from cc_drake.scene.config import SceneConfig
 from cc_drake.scene.friction import drake_coefficients, spinning_pairs
 from cc_drake.systems.link_drag import LinkDrag
 from cc_drake.systems.spinning_friction import SpinningFriction
-from cc_drake.systems.table_spinning_friction import MakeTableSpinningFriction
+from cc_drake.systems.table_spinning_friction import (
+    MakeTableSpinningFriction,
+    SetTableSpinningFriction,
+)
 from cc_drake.systems.torque_hold import TorqueHold
 from cc_drake.systems.torque_law import MakeFingerTorqueLaw, TorqueLawGains
 
@@ -122,8 +128,7 @@ def cube_model_text(*, size: float, mass: float | None = None,
         raise RuntimeError(f"cube.sdf: expected 2 box sizes, found {boxes}")
     if mass is not None:
         text, masses = re.subn(r"<mass>[^<]*</mass>", f"<mass>{mass!r}</mass>", text)
-        box = SpatialInertia.SolidBoxWithMass(mass, size, size, size)
-        moment = float(box.CalcRotationalInertia().get_moments()[0])
+        moment = _BoxMoment(mass, size)
         text, moments = re.subn(r"<(i[xyz]{2})>[^<]*</i[xyz]{2}>",
                                 lambda m: f"<{m[1]}>{moment if m[1][1] == m[1][2] else 0.0!r}"
                                           f"</{m[1]}>", text)
@@ -136,6 +141,13 @@ def cube_model_text(*, size: float, mass: float | None = None,
         if tags != 2:
             raise RuntimeError(f"cube.sdf: expected 2 hydroelastic tags, found {tags}")
     return text
+
+
+def _BoxMoment(mass: float, size: float) -> float:
+    """A solid cube's moment of inertia m·a²/6 (kg·m²) as Drake's
+    ``SpatialInertia.SolidBoxWithMass`` computes it."""
+    box = SpatialInertia.SolidBoxWithMass(mass, size, size, size)
+    return float(box.CalcRotationalInertia().get_moments()[0])
 
 
 class CubeScene:
@@ -246,9 +258,10 @@ class CubeScene:
             copied = {inspector.GetFrameId(g) for g in stage_copies}
             finger_ids = [g for g in self._ProximityIds(self.robot)
                           if g not in set(stage_copies) and inspector.GetFrameId(g) in copied]
-            self.scene_graph.collision_filter_manager().Apply(
-                CollisionFilterDeclaration().ExcludeBetween(GeometrySet(finger_ids),
-                                                            GeometrySet(own)))
+            own_filter = CollisionFilterDeclaration().ExcludeBetween(GeometrySet(finger_ids),
+                                                                     GeometrySet(own))
+            self._filters.append(own_filter)
+            self.scene_graph.collision_filter_manager().Apply(own_filter)
 
     def _PerContactParameters(self) -> dict[str, float]:
         """The per-contact spinning-friction system's default parameters."""
@@ -332,16 +345,21 @@ class CubeScene:
         soft contact must not tell a resting light cube from a heavy one."""
         from pydrake.geometry import Sphere
 
-        size = factors.size
-        sink = resting_sink(max(-factors.mass * factors.gravity, 0.0),
-                            float(self.config.cube_stiffness))
-
         properties = ProximityProperties()
         properties.AddProperty("material", "point_contact_stiffness",
                               float(self.config.cube_stiffness))
         properties.AddProperty("material", "hunt_crossley_dissipation", CUBE_SPHERE_DISSIPATION)
         properties.AddProperty("material", "coulomb_friction", CoulombFriction(1.0, 1.0))
-        r, half = CUBE_SPHERE_RADIUS, size / 2.0
+        return [self.plant.RegisterCollisionGeometry(
+            self.plant.GetBodyByName("cube", self.cube), RigidTransform(centre),
+            Sphere(CUBE_SPHERE_RADIUS), f"cube_sphere_{index}", ProximityProperties(properties))
+            for index, centre in enumerate(self._SphereCentres(factors))]
+
+    def _SphereCentres(self, factors: Factors) -> list:
+        """The centres (m, in the cube's frame) of the 8 corner and 6 face spheres."""
+        sink = resting_sink(max(-factors.mass * factors.gravity, 0.0),
+                            float(self.config.cube_stiffness))
+        r, half = CUBE_SPHERE_RADIUS, factors.size / 2.0
         centres = [np.array([x, y, z]) * (half - r + sink)
                    for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
         for axis in range(3):
@@ -349,10 +367,7 @@ class CubeScene:
                 centre = np.zeros(3)
                 centre[axis] = sign * (half - r + CUBE_FACE_PROUD + sink)
                 centres.append(centre)
-        return [self.plant.RegisterCollisionGeometry(
-            self.plant.GetBodyByName("cube", self.cube), RigidTransform(centre), Sphere(r),
-            f"cube_sphere_{index}", ProximityProperties(properties))
-            for index, centre in enumerate(centres)]
+        return centres
 
     def _AssignFriction(self, stage_copies: list) -> None:
         """Every geometry's Coulomb coefficient and the filters that make each pair exact."""
@@ -362,10 +377,11 @@ class CubeScene:
         cube_spheres = [g for g in self._ProximityIds(self.cube) if g in spheres]
         cube_ids = [g for g in self._ProximityIds(self.cube) if g not in spheres]
         stage_ids = self._ProximityIds(self.stage)
-        for ids, value in ((cube_ids + cube_spheres, mu.cube), (stage_ids, mu.stage),
-                           (finger_ids, mu.finger_cube), (stage_copies, mu.finger_stage)):
+        self._friction_groups = {"cube": cube_ids + cube_spheres, "stage": stage_ids,
+                                 "finger_cube": finger_ids, "finger_stage": stage_copies}
+        for group, ids in self._friction_groups.items():
             for geometry_id in ids:
-                self._SetFriction(geometry_id, value)
+                self._SetFriction(geometry_id, getattr(mu, group))
         filters = (CollisionFilterDeclaration()
                    .ExcludeBetween(GeometrySet(finger_ids), GeometrySet(stage_ids + stage_copies))
                    .ExcludeWithin(GeometrySet(finger_ids))
@@ -374,18 +390,89 @@ class CubeScene:
             filters.ExcludeBetween(GeometrySet(cube_ids), GeometrySet(stage_ids))
             filters.ExcludeBetween(GeometrySet(cube_spheres), GeometrySet(finger_ids))
             filters.ExcludeWithin(GeometrySet(cube_ids + cube_spheres))
+        self._filters = [filters]
         self.scene_graph.collision_filter_manager().Apply(filters)
 
-    def _SetFriction(self, geometry_id, mu: float) -> None:
+    def _SetFriction(self, geometry_id, mu: float, sg_context=None) -> None:
+        """Gives a geometry the Coulomb coefficient ``mu``: in the model, or in the
+        SceneGraph Context ``sg_context``."""
         inspector = self.scene_graph.model_inspector()
         properties = ProximityProperties(inspector.GetProximityProperties(geometry_id))
         properties.UpdateProperty("material", "coulomb_friction", CoulombFriction(mu, mu))
-        self.scene_graph.AssignRole(self.plant.get_source_id(), geometry_id, properties,
+        where = () if sg_context is None else (sg_context,)
+        self.scene_graph.AssignRole(*where, self.plant.get_source_id(), geometry_id, properties,
                                     RoleAssign.kReplace)
 
     def _SpinningPairs(self) -> dict[str, float]:
         return spinning_pairs(lateral_friction=self.factors.lateral_friction,
                               spinning_friction=self.factors.spinning_friction)
+
+    def SetFactors(self, context, factors: Factors) -> None:
+        """Makes the scene in ``context`` (the built diagram's root Context) the cube of
+        ``factors``, without a new diagram: what a scene built for ``factors`` would
+        start from (bitwise the same episodes, tested), the plant put at the start pose.
+
+        The cube's mass and inertia, its edge (its boxes and contact spheres), every
+        geometry's friction and the plant's start state are set in ``context``. Gravity
+        (plant-wide in drake 1.51: ``UniformGravityFieldElement.set_gravity_vector``
+        takes no Context) and the table spinning friction's gains are set on the
+        systems, so they hold for every Context of this diagram: run one cube per
+        diagram at a time. Only the robot's and the cube's state are set: the state of
+        the other systems (the torque hold) and of a user's own models is left as it is
+        (``Variation.set_factors`` restores its saved start state first).
+
+        Raises:
+            TypeError: ``factors`` is not a :class:`cc_drake.Factors`.
+        """
+        from pydrake.geometry import Box, Sphere
+        from pydrake.multibody.tree import RotationalInertia
+
+        if not isinstance(factors, Factors):
+            raise TypeError(f"factors must be a cc_drake.Factors, not {type(factors).__name__}")
+        plant, scene_graph = self.plant, self.scene_graph
+        plant_context = plant.GetMyMutableContextFromRoot(context)
+        sg_context = scene_graph.GetMyMutableContextFromRoot(context)
+        source = plant.get_source_id()
+        self.factors = factors
+        size = factors.size
+        inspector = scene_graph.model_inspector()
+        for geometry_id in inspector.GetGeometries(plant.GetBodyFrameIdOrThrow(
+                self.cube_body.index())):
+            if isinstance(inspector.GetShape(geometry_id), Box):
+                scene_graph.ChangeShape(sg_context, source, geometry_id, Box(size, size, size))
+        centres = self._SphereCentres(factors) if self._cube_spheres else []
+        for geometry_id, centre in zip(self._cube_spheres, centres, strict=True):
+            scene_graph.ChangeShape(sg_context, source, geometry_id,
+                                    Sphere(CUBE_SPHERE_RADIUS), RigidTransform(centre))
+        # drake 1.51 drops a geometry's collision filters when ChangeShape changes it in a
+        # Context (measured: the box met the table and the fingers' stage copies): the
+        # scene's filters go back on.
+        filter_manager = scene_graph.collision_filter_manager(sg_context)
+        for declaration in self._filters:
+            filter_manager.Apply(declaration)
+        mu = drake_coefficients(factors.lateral_friction)
+        for group, ids in self._friction_groups.items():
+            for geometry_id in ids:
+                self._SetFriction(geometry_id, getattr(mu, group), sg_context)
+        # As the parser makes it from cube_model_text's <mass> and <inertia>.
+        moment = _BoxMoment(factors.mass, size)
+        self.cube_body.SetSpatialInertiaInBodyFrame(plant_context, SpatialInertia.MakeFromCentralInertia(
+            factors.mass, np.zeros(3), RotationalInertia(moment, moment, moment)))
+        plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, factors.gravity])
+        if self.spinning_friction is not None:
+            pairs, inertia = self._SpinningPairs(), factors.mass * size**2 / 6.0
+            if self.config.spinning_model == "table":
+                SetTableSpinningFriction(self.spinning_friction, mu_spin=pairs["cube_stage"],
+                                         inertia=inertia, time_step=plant.time_step())
+            else:
+                self.spinning_friction.SetParameters(
+                    self.spinning_friction.GetMyMutableContextFromRoot(context),
+                    **self._PerContactParameters())
+        plant.SetPositions(plant_context, self.robot, START_POSITIONS)
+        plant.SetVelocities(plant_context, self.robot, np.zeros(len(START_POSITIONS)))
+        plant.SetFreeBodyPose(plant_context, self.cube_body,
+                              RigidTransform([0.0, 0.0, self.StartHeight()]))
+        plant.SetVelocities(plant_context, self.cube, np.zeros(6))
 
     def StartHeight(self) -> float:
         """The cube centre's start height (m): :func:`cc_drake.episode.start_height`,

@@ -6,6 +6,9 @@ A :class:`Variation` is the diagram of one cube: the systems of the
 two ``VectorLogSink`` loggers sampling the cube's and the robot's state every 4 ms
 frame, with its own ``Simulator`` and Context. The start state is saved; :meth:`reset`
 restores it (~0.05 ms), so a variation is built once and runs any number of plans.
+:meth:`Variation.set_factors` makes it another cube's in place (the episodes are bitwise
+those of a variation built for that cube, tested), so one diagram serves any number of
+cubes.
 """
 
 from __future__ import annotations
@@ -53,6 +56,24 @@ class Variation:
         self.context = self.simulator.get_mutable_context()
         # Keep copies of the start state only: the parameters never change, and
         # copying them copies the SceneGraph's proximity engine for nothing.
+        self._initial_discrete_state = self.context.get_discrete_state().Clone()
+        self._initial_abstract_state = self.context.get_abstract_state().Clone()
+
+    def set_factors(self, factors: Factors) -> None:
+        """Makes this variation the cube of ``factors`` without building a diagram:
+        its episodes are then bitwise those of ``Variation(factors, config)`` (tested).
+        Costs ~1 ms against ~0.2 s for a new variation (docs/identify.md).
+
+        The Context gets the cube's mass, edge, friction and start pose, the plant its
+        gravity and the table spinning friction its gains
+        (:meth:`~cc_drake.scene.diagram.CubeScene.SetFactors`); the start state is saved
+        anew for :meth:`reset`.
+        """
+        if not isinstance(factors, Factors):
+            raise TypeError(f"factors must be a cc_drake.Factors, not {type(factors).__name__}")
+        self.reset()
+        self.scene.SetFactors(self.context, factors)
+        self.factors = factors
         self._initial_discrete_state = self.context.get_discrete_state().Clone()
         self._initial_abstract_state = self.context.get_abstract_state().Clone()
 

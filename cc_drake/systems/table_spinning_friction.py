@@ -15,21 +15,24 @@ a finger's contact normal is not resisted: the per-contact Python system
 (:class:`~cc_drake.systems.spinning_friction.SpinningFriction`) does that, at ~25 us a
 step (docs/fidelity.md compares the two).
 
-Every variation is its own diagram, so the coefficient and the inertia are built into
-the gains. With F = mu_spin_pair · relu(f_z) and k = I / h, the law is
+The coefficient and the inertia are built into the gains. With F = mu_spin_pair ·
+relu(f_z) and k = I / h, the law is
 
     tau_z = relu(F - k · relu(w_z)) - relu(F - k · relu(-w_z)),
 
-three ``MatrixGain`` and two ``Saturation(0, inf)`` systems (relu), all C++: measured
-~1 ms an episode against ~11 ms for the same law as a ``SymbolicVectorSystem`` and
-~45 ms for the per-contact Python system.
+a ``SparseMatrixGain`` (``select``, holding the coefficient and k), two ``MatrixGain``
+and two ``Saturation(0, inf)`` systems (relu), all C++: measured ~1 ms an episode
+against ~11 ms for the same law as a ``SymbolicVectorSystem`` and ~45 ms for the
+per-contact Python system. :func:`SetTableSpinningFriction` gives a built system
+another cube (``select``'s matrix is replaced: the system changes, for every Context).
 """
 
 from __future__ import annotations
 
 import numpy as np
 from pydrake.systems.framework import Diagram, DiagramBuilder
-from pydrake.systems.primitives import MatrixGain, Multiplexer, Saturation
+from pydrake.systems.primitives import MatrixGain, Multiplexer, Saturation, SparseMatrixGain
+from scipy.sparse import csc_matrix
 
 from cc_drake.episode import CUBE_STATE_SIZE
 
@@ -68,14 +71,6 @@ def MakeTableSpinningFriction(plant, cube_body, *, mu_spin: float, inertia: floa
     drake 1.51.1 never frees a Python subclass built with ``BuildInto`` (nor the diagram
     holding it; docs/rollout.md).
     """
-    size = CUBE_STATE_SIZE + 6
-    # [x; -x; mu · f_z] with x = k·w_z + tau_z, the torque that would stop the spin
-    # within this step against the other contact torques (those of the last step).
-    k = inertia / plant.time_step()
-    select = np.zeros((3, size))
-    select[0, _W_Z], select[0, _TAU_Z] = k, 1.0
-    select[1] = -select[0]
-    select[2, _F_Z] = float(mu_spin)
     compare = np.array([[-1.0, 0.0, 1.0], [0.0, -1.0, 1.0]])  # F - relu(±x)
     place = np.zeros((plant.num_velocities(), 2))
     place[cube_body.floating_velocities_start_in_v() + 2] = [1.0, -1.0]
@@ -86,7 +81,8 @@ def MakeTableSpinningFriction(plant, cube_body, *, mu_spin: float, inertia: floa
         return builder.AddSystem(system)
 
     join = add(Multiplexer([CUBE_STATE_SIZE, 6]), "join")
-    chain = [add(MatrixGain(select), "select"),
+    select = _SelectMatrix(mu_spin=mu_spin, inertia=inertia, time_step=plant.time_step())
+    chain = [add(SparseMatrixGain(select), "select"),
              add(Saturation(np.zeros(3), np.full(3, np.inf)), "relu_spin_and_force"),
              add(MatrixGain(compare), "compare"),
              add(Saturation(np.zeros(2), np.full(2, np.inf)), "relu_margin"),
@@ -100,3 +96,26 @@ def MakeTableSpinningFriction(plant, cube_body, *, mu_spin: float, inertia: floa
     friction = builder.Build()
     friction.set_name("spinning_friction")
     return friction
+
+
+def SetTableSpinningFriction(friction: Diagram, *, mu_spin: float, inertia: float,
+                             time_step: float) -> None:
+    """Gives a built :func:`MakeTableSpinningFriction` system another cube: the pair
+    coefficient ``mu_spin`` (m) and the moment of inertia (kg·m²), with the plant's
+    ``time_step`` (s). The ``select`` gain's matrix is replaced, so the change holds
+    for every Context of the system (as the plant's gravity does); the outputs of a
+    Context are recomputed once its state or inputs change (a reset does)."""
+    friction.GetSubsystemByName("select").set_D(
+        _SelectMatrix(mu_spin=mu_spin, inertia=inertia, time_step=time_step))
+
+
+def _SelectMatrix(*, mu_spin: float, inertia: float, time_step: float) -> csc_matrix:
+    """``select``'s (3, 19) matrix: [x; -x; mu · f_z] with x = k·w_z + tau_z (k = I / h),
+    the torque that would stop the spin within this step against the other contact
+    torques (those of the last step)."""
+    k = inertia / time_step
+    select = np.zeros((3, CUBE_STATE_SIZE + 6))
+    select[0, _W_Z], select[0, _TAU_Z] = k, 1.0
+    select[1] = -select[0]
+    select[2, _F_Z] = float(mu_spin)
+    return csc_matrix(select)

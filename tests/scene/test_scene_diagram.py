@@ -74,6 +74,30 @@ def test_the_default_context_simulates_the_variation(model):
     assert _Cube(scene, context)[1][6] == pytest.approx(0.03, abs=5e-4)
 
 
+def test_set_factors_in_a_users_diagram_with_its_own_model_equals_a_new_build():
+    """A user's scene with an own model, given another cube on its new Context: the
+    state after 0.3 s (the cube resting, the user's box fallen beside it) is bitwise
+    that of a diagram built for the new cube. (SetFactors leaves the user's own model
+    where it is: after a run, put it back yourself.)"""
+    other = Factors(mass=0.4, size=0.06, lateral_friction=0.5, gravity=-5.0)
+
+    def run(factors, then=None):
+        builder = DiagramBuilder()
+        scene = add_cube_scene(builder, factors, prefinalize=lambda parser:
+                               parser.AddModelsFromString(OBSTACLE, "sdf"))
+        _Holding(builder, scene)
+        simulator = Simulator(builder.Build())
+        if then is not None:
+            scene.SetFactors(simulator.get_mutable_context(), then)
+        simulator.AdvanceTo(0.3)
+        plant_context = scene.plant.GetMyContextFromRoot(simulator.get_context())
+        return scene, scene.plant.GetPositionsAndVelocities(plant_context)
+
+    scene, changed = run(Factors(), then=other)
+    assert scene.factors == other
+    assert np.array_equal(changed, run(other)[1])
+
+
 def test_a_users_model_is_added_before_finalize_and_touches_each_finger_link_once():
     added = []
 
