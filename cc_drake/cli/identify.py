@@ -111,10 +111,10 @@ def run_build(args: argparse.Namespace) -> int:
 
     config = resolve_identify_config(pushes=args.pushes, design=args.design,
                                      profile=args.profile, seed=args.seed, budget=args.budget)
-    engines = _engines(args)
     try:
-        identifier = build_identifier(config=config, out=args.out, engines=engines,
-                                      quiet=args.quiet)
+        with _engines(args) as engines:
+            identifier = build_identifier(config=config, out=args.out, engines=engines,
+                                          quiet=args.quiet)
     except KeyboardInterrupt:
         print(f"\ninterrupted: finished searches and simulated chunks are saved in "
               f"{args.out}; rerun the same command to resume", file=sys.stderr)
@@ -142,7 +142,8 @@ def run_cube(args: argparse.Namespace) -> int:
     cube = check_factor_values(given)
     identifier = Identifier.load(args.directory)
     start = time.perf_counter()
-    (identification,) = identifier.identify_cubes([cube], _engines(args))
+    with _engines(args) as engines:
+        (identification,) = identifier.identify_cubes([cube], engines)
     seconds = time.perf_counter() - start
     if args.json:
         print(json.dumps({**identification.to_dict(), "true": given, "seconds": seconds}))
@@ -173,10 +174,10 @@ def run_recording(args: argparse.Namespace) -> int:
 def run_evaluate(args: argparse.Namespace) -> int:
     from cc_drake.identify.evaluate import evaluate_identifier
 
-    report = evaluate_identifier(directory=args.directory, cubes=args.cubes,
-                                 recording=args.recording, drake_twin=args.drake_twin,
-                                 seed=args.seed,
-                                 engines=_engines(args), quiet=args.quiet)
+    with _engines(args) as engines:
+        report = evaluate_identifier(directory=args.directory, cubes=args.cubes,
+                                     recording=args.recording, drake_twin=args.drake_twin,
+                                     seed=args.seed, engines=engines, quiet=args.quiet)
     print(report.table)
     if not args.quiet:
         print(f"results: {report.out}", file=sys.stderr)

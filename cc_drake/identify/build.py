@@ -45,10 +45,12 @@ SAMPLES = 1000
 
 
 def default_engines(*, backend: str = "threads", workers: int | None = None):
-    """Drake's rollout engine as ``factor_sets -> engine`` (the estimation package's)."""
-    from cc_drake.estimation import rollout_engines
+    """Drake's rollout engine as ``factor_sets -> engine``: one
+    :class:`~cc_drake.rollout.pool.EnginePool`, whose diagrams are built for the first
+    (largest) set of cubes and given every later set in place. Close it (``with``)."""
+    from cc_drake.rollout.pool import EnginePool
 
-    return rollout_engines(backend=backend, workers=workers)
+    return EnginePool(backend=backend, workers=workers)
 
 
 def check_factor_values(values: dict) -> Factors:
@@ -192,11 +194,18 @@ def build_identifier(*, config: IdentifyConfig, out, engines=None, quiet: bool =
     presence) before anything is simulated.
     """
     from cc_drake.estimation.baseline import require_sbi
-    from cc_drake.identify.designs import design_plans
 
     require_sbi()
-    engines = default_engines() if engines is None else engines
     out = _prepare_folder(Path(out), config)
+    if engines is None:
+        with default_engines() as pool:
+            return _Build(config, out, pool, quiet, on_chunk)
+    return _Build(config, out, engines, quiet, on_chunk)
+
+
+def _Build(config: IdentifyConfig, out: Path, engines, quiet: bool, on_chunk) -> Identifier:
+    from cc_drake.identify.designs import design_plans
+
     start = time.perf_counter()
     plans, design = design_plans(config, out, engines, quiet=quiet)
     write_npy_atomic(out / "plans.npy", plans)
@@ -220,5 +229,5 @@ def build_identifier(*, config: IdentifyConfig, out, engines=None, quiet: bool =
             "posterior": posterior.info,
             "seconds_last_session": time.perf_counter() - start,
             "peak_memory_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
-            "diagrams_at_once": min(config.chunk, len(values))})
+            "diagrams_built": getattr(engines, "diagrams_built", None)})
     return Identifier(config=config, plans=plans, posterior=posterior, folder=out)

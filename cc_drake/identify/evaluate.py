@@ -114,7 +114,11 @@ def evaluate_identifier(*, directory, cubes: int = 200, recording=None, drake_tw
         raise ValueError(f"cubes {cubes!r} is invalid: must be an integer >= 10")
     identifier = Identifier.load(directory)
     loaded = check_recording(identifier, recording) if recording is not None else None
-    engines = default_engines() if engines is None else engines
+    if engines is None:
+        with default_engines() as pool:
+            return evaluate_identifier(directory=directory, cubes=cubes, recording=recording,
+                                       drake_twin=drake_twin, seed=seed, engines=pool,
+                                       quiet=quiet)
     out = Path(directory) / "evaluation"
     values = heldout_values(cubes, seed)
     start = time.perf_counter()

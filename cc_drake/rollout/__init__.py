@@ -6,7 +6,9 @@
 - :mod:`cc_drake.rollout.workers`: a worker's :class:`Shard` of variations, the ways to
   run it (:class:`LocalWorker`, :class:`ProcessWorker`) and the typed requests a worker
   answers (:class:`WarmUp`, :class:`RunPlans`, :class:`Begin`, :class:`StepKnot`,
-  :class:`Episodes`).
+  :class:`Episodes`, :class:`SetFactorSets`).
+- :mod:`cc_drake.rollout.pool`: :class:`EnginePool`, one engine reused for call after
+  call on other cubes (its diagrams changed in place, not built again).
 - :mod:`cc_drake.rollout.ray_actors`: the ``"ray"`` backend's workers, Ray actors.
 - :mod:`cc_drake.rollout.ray_session`: Ray itself, optional (``pip install
   'cc-drake[ray]'``): :class:`RaySession` connects to a cluster or starts Ray here; the
@@ -27,6 +29,7 @@ from cc_drake.rollout.engine import (
     simulate,
     validate_plans,
 )
+from cc_drake.rollout.pool import EnginePool
 from cc_drake.rollout.ray_actors import RayWorker, check_ray_capacity
 from cc_drake.rollout.ray_session import (
     RAY_MISSING,
@@ -43,6 +46,7 @@ from cc_drake.rollout.workers import (
     ProcessWorker,
     Request,
     RunPlans,
+    SetFactorSets,
     Shard,
     StepKnot,
     Stopped,
@@ -55,6 +59,7 @@ from cc_drake.rollout.workers import (
 __all__ = [
     "BACKENDS",
     "DEFAULT_WORKERS",
+    "EnginePool",
     "MAX_DEATHS_IN_A_ROW",
     "RAY_MISSING",
     "Begin",
@@ -68,6 +73,7 @@ __all__ = [
     "RolloutResult",
     "RolloutWorkerError",
     "RunPlans",
+    "SetFactorSets",
     "Shard",
     "StepKnot",
     "Stopped",

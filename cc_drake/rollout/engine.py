@@ -55,6 +55,7 @@ from cc_drake.rollout.workers import (
     ProcessWorker,
     Request,
     RunPlans,
+    SetFactorSets,
     StepKnot,
     Stopped,
     WarmUp,
@@ -222,6 +223,32 @@ class RolloutEngine:
             worker.close(abort=abort)
         if self._pool is not None:
             self._pool.shutdown(wait=True, cancel_futures=True)
+
+    def set_factor_sets(self, factor_sets) -> int:
+        """Gives the engine other variations, reusing its diagrams: each worker's built
+        variations become the new cubes in place
+        (:meth:`cc_drake.scene.Variation.set_factors`, the episodes bitwise those of a
+        new engine, tested); only variations beyond the ones built are built. The
+        number of workers stays. Returns how many diagrams had to be built.
+
+        Raises:
+            ValueError: an entry is not a ``cc_drake.Factors`` (before anything changes).
+        """
+        factor_sets = _validate_factor_sets(factor_sets)
+        self._knot_requests = []
+        self.factor_sets = factor_sets
+        self._owner = [i % self.workers for i in range(len(factor_sets))]
+        if self._closed:
+            raise RuntimeError("RolloutEngine is closed")
+        indices = range(self.workers)
+
+        def give(index: int) -> int:
+            shard = tuple(factor_sets[i] for i in self.variations_of(index))
+            return self._Call(index, SetFactorSets(shard))
+
+        if self._pool is None:
+            return sum(give(index) for index in indices)
+        return sum(self._pool.map(give, indices))
 
     def variations_of(self, worker: int) -> list[int]:
         """The indices (into ``factor_sets``) of the variations ``worker`` owns."""

@@ -3,7 +3,7 @@
 A worker owns a :class:`Shard` (some of the engine's variations, built lazily, once)
 and answers ``call(request)`` with what the request asks of the shard. The requests are
 small frozen dataclasses, one per thing a shard does (:class:`WarmUp`, :class:`RunPlans`,
-:class:`Begin`, :class:`StepKnot`, :class:`Episodes`); each knows the one ``Shard``
+:class:`Begin`, :class:`StepKnot`, :class:`Episodes`, :class:`SetFactorSets`); each knows the one ``Shard``
 method it calls (``apply``), so no method name travels as a string, and a request goes
 as it is through a pipe or to a Ray actor. Arrays in a request are read-only copies: the
 engine keeps a knot-by-knot episode's requests and sends them again, unchanged, to a
@@ -37,8 +37,9 @@ from cc_drake.factors import Factors
 if TYPE_CHECKING:
     from cc_drake.scene.variation import Episode
 
-__all__ = ["Begin", "Episodes", "LocalWorker", "ProcessWorker", "Request", "RunPlans", "Shard",
-           "Stopped", "StepKnot", "WarmUp", "WorkerDied", "describe_exit", "this_process"]
+__all__ = ["Begin", "Episodes", "LocalWorker", "ProcessWorker", "Request", "RunPlans",
+           "SetFactorSets", "Shard", "Stopped", "StepKnot", "WarmUp", "WorkerDied",
+           "describe_exit", "this_process"]
 
 Answer = TypeVar("Answer", covariant=True)
 
@@ -88,7 +89,29 @@ class Shard:
                 self._CheckStop()
                 variations.append(Variation(factors, self._config))
             self._variations = variations
+            self._built = list(variations)
         return self._variations
+
+    def set_factor_sets(self, factor_sets: Sequence[Factors]) -> int:
+        """Makes the shard hold ``factor_sets``: its built variations become their cubes
+        in place (:meth:`cc_drake.scene.Variation.set_factors`: the episodes of a new
+        build, with no diagram built), any more are built; variations left over are kept
+        (idle) for a later, larger call. Answers how many diagrams were built."""
+        self._factor_sets = list(factor_sets)
+        if self._variations is None:
+            return len(self._Variations())
+        from cc_drake.scene import Variation
+
+        built = 0
+        for index, factors in enumerate(self._factor_sets):
+            self._CheckStop()
+            if index < len(self._built):
+                self._built[index].set_factors(factors)
+            else:
+                self._built.append(Variation(factors, self._config))
+                built += 1
+        self._variations = self._built[:len(self._factor_sets)]
+        return built
 
     def where(self) -> str:
         """The process holding this shard, e.g. "pid 4242 on node-3"."""
@@ -166,6 +189,19 @@ class RunPlans:
 
     def apply(self, shard: Shard) -> list[list[Episode]]:
         return shard.run(self.plans)
+
+
+@dataclasses.dataclass(frozen=True)
+class SetFactorSets:
+    """Give the shard other cubes, reusing its diagrams; answers how many were built.
+
+    factor_sets: the shard's new ``cc_drake.Factors`` (validated by the engine).
+    """
+
+    factor_sets: tuple
+
+    def apply(self, shard: Shard) -> int:
+        return shard.set_factor_sets(self.factor_sets)
 
 
 @dataclasses.dataclass(frozen=True)

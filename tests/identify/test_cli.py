@@ -74,7 +74,7 @@ def test_tiny_real_build_through_the_cli(tmp_path, capsys):
     assert main(build) == 0
     assert np.load(out / "plans.npy").shape == (1, 6, 9)
     built = json.loads((out / "build.json").read_text())
-    assert built["train_episodes"] == 20 and built["diagrams_at_once"] == 20
+    assert built["train_episodes"] == 20 and built["diagrams_built"] == 20
     assert main(build) == 0  # a finished build: nothing is simulated again
     capsys.readouterr()
     assert main(["identify", "cube", str(out), *CUBE, "--workers", "1", "--json"]) == 0
