@@ -1,0 +1,25 @@
+name: rq4/gravity/spinning_friction
+description: 'RQ4 multiple factors: gravity in [-1, -4.5] (group 0) vs [-8, -11.5]
+  (group 1); spinning_friction in [0.001, 0.334] or [0.667, 1], balanced across the
+  groups'
+groups:
+- cells:
+  - ranges:
+      gravity: [-4.5, -1.0]
+    weight: 1.0
+  when: {}
+- cells:
+  - ranges:
+      gravity: [-11.5, -8.0]
+    weight: 1.0
+  when: {}
+secondary:
+  factor: spinning_friction
+  ranges:
+  - [0.001, 0.334]
+  - [0.667, 1.0]
+seed: 3278036805
+objects:
+  fit: [10, 10]
+  eval: [10, 10]
+  test: [10, 10]
