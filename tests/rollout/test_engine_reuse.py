@@ -14,8 +14,9 @@ def _fresh(cubes, plans):
         return engine.run(plans)
 
 
-def test_set_factor_sets_equals_a_new_engine(factor_sets, plans):
-    with RolloutEngine(factor_sets, backend="threads", workers=2) as engine:
+@pytest.mark.parametrize("backend", ["threads", "processes"])
+def test_set_factor_sets_equals_a_new_engine(factor_sets, plans, backend):
+    with RolloutEngine(factor_sets, backend=backend, workers=2) as engine:
         engine.run(plans[:1])
         built = engine.set_factor_sets(CUBES)  # fewer cubes: nothing to build
         assert built == 0 and len(engine) == 3
