@@ -90,12 +90,12 @@ def add_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParse
 
 
 def _engines(args, scene):
-    """The rollout engines of the options, in ``scene`` (the tree's)."""
-    from cc_drake.estimation import rollout_engines
-    from cc_drake.rollout import check_backend
+    """The rollout engine of the options, in ``scene`` (the tree's), reused for every
+    call (an ``EnginePool``: its diagrams are given each later set of cubes in place)."""
+    from cc_drake.rollout import EnginePool, check_backend
 
-    return rollout_engines(backend=args.backend,
-                           workers=check_backend(args.backend, args.workers), config=scene)
+    return EnginePool(backend=args.backend, workers=check_backend(args.backend, args.workers),
+                      config=scene)
 
 
 def run_build(args: argparse.Namespace) -> int:
@@ -105,9 +105,9 @@ def run_build(args: argparse.Namespace) -> int:
         factor=args.factor, depth=args.depth, profile=args.profile, nuisance=args.nuisance,
         seed=args.seed, assignment=args.assignment, n_iterations=args.iterations,
         n_plans=args.plans, objects=args.objects, references=args.references)
-    engines = _engines(args, config.scene)
     try:
-        tree = build_tree(config=config, out=args.out, engines=engines, quiet=args.quiet)
+        with _engines(args, config.scene) as engines:
+            tree = build_tree(config=config, out=args.out, engines=engines, quiet=args.quiet)
     except KeyboardInterrupt:
         print(f"\ninterrupted: finished nodes and CEM iterations are saved in {args.out}; "
               "rerun the same command to resume", file=sys.stderr)
@@ -122,10 +122,10 @@ def run_evaluate(args: argparse.Namespace) -> int:
     from cc_drake.estimation import read_tree_config
     from cc_drake.estimation.evaluate import evaluate_tree
 
-    engines = _engines(args, read_tree_config(args.tree).scene)
-    report = evaluate_tree(directory=args.tree, cubes=args.cubes, nuisance=args.nuisance,
-                           baseline=args.baseline, seed=args.seed, engines=engines,
-                           quiet=args.quiet)
+    with _engines(args, read_tree_config(args.tree).scene) as engines:
+        report = evaluate_tree(directory=args.tree, cubes=args.cubes, nuisance=args.nuisance,
+                               baseline=args.baseline, seed=args.seed, engines=engines,
+                               quiet=args.quiet)
     print(report.table)
     if not args.quiet:
         print(f"results: {report.out}", file=sys.stderr)
@@ -143,7 +143,8 @@ def run_cube(args: argparse.Namespace) -> int:
                          "and the cube is simulated with the value you give")
     check_value(tree.factor, given[tree.factor], tree.config.interval)
     factors = Factors(**given)
-    estimate = tree.estimate(factors, engines=_engines(args, tree.config.scene))
+    with _engines(args, tree.config.scene) as engines:
+        estimate = tree.estimate(factors, engines=engines)
     if args.json:
         print(json.dumps({**estimate.to_dict(), "true_value": given[tree.factor],
                           "covered": estimate.interval[0] <= given[tree.factor]
