@@ -233,13 +233,14 @@ class RolloutEngine:
 
         Raises:
             ValueError: an entry is not a ``cc_drake.Factors`` (before anything changes).
+            RuntimeError: the engine is closed.
         """
         factor_sets = _validate_factor_sets(factor_sets)
+        if self._closed:
+            raise RuntimeError("RolloutEngine is closed")
         self._knot_requests = []
         self.factor_sets = factor_sets
         self._owner = [i % self.workers for i in range(len(factor_sets))]
-        if self._closed:
-            raise RuntimeError("RolloutEngine is closed")
         indices = range(self.workers)
 
         def give(index: int) -> int:
