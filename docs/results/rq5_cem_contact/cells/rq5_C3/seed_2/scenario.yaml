@@ -1,0 +1,38 @@
+name: rq5/C3
+description: 'M2 (G -> L, G -> S): index(L) = index(G) + N3, index(S) = index(G) +
+  N4, N3, N4 uniform in {0, 1}, N3, N4, G independent. Cluster by gravity: G1 vs G2.'
+groups:
+- cells: []
+  when:
+    gravity: 1
+- cells: []
+  when:
+    gravity: 2
+causal_model:
+  name: M2
+  variables:
+  - factor: gravity
+    ranges:
+    - [-4.5, -1.0]
+    - [-11.5, -8.0]
+    parent: ''
+    noise: []
+  - factor: lateral_friction
+    ranges:
+    - [0.1, 0.28]
+    - [0.46, 0.64]
+    - [0.82, 1.0]
+    parent: gravity
+    noise: [0, 1]
+  - factor: spinning_friction
+    ranges:
+    - [0.001, 0.2008]
+    - [0.4006, 0.6004]
+    - [0.8002, 1.0]
+    parent: gravity
+    noise: [0, 1]
+seed: 761178294
+objects:
+  fit: [10, 10]
+  eval: [10, 10]
+  test: [10, 10]
