@@ -43,7 +43,7 @@ WIRES = {
 }
 """Connected by the plant's and the scene's systems' port names."""
 
-INSIDE = {"kp_target": "MatrixGain", "select": "MatrixGain"}
+INSIDE = {"kp_target": "MatrixGain", "select": "SparseMatrixGain"}
 """Inside the torque law and the spinning friction (depth 2)."""
 
 needs_graphviz = pytest.mark.skipif(
