@@ -193,7 +193,7 @@ class RolloutEngine:
         self.backend = backend
         self.workers = min(check_backend(backend, workers), len(self.factor_sets))
         self._config = config
-        self._owner = [i % self.workers for i in range(len(self.factor_sets))]
+        self._Assign(self.factor_sets)
         self._context = multiprocessing.get_context("spawn") if backend == "processes" else None
         self._workers = [self._NewWorker(w) for w in range(self.workers)]
         self._deaths = [0] * self.workers
@@ -239,17 +239,15 @@ class RolloutEngine:
         if self._closed:
             raise RuntimeError("RolloutEngine is closed")
         self._knot_requests = []
+        self._Assign(factor_sets)
+        requests = [SetFactorSets(tuple(factor_sets[i] for i in self.variations_of(index)))
+                    for index in range(self.workers)]
+        return sum(self._MapEach(requests))
+
+    def _Assign(self, factor_sets: tuple) -> None:
+        """The engine's variations: variation i belongs to worker i mod workers."""
         self.factor_sets = factor_sets
         self._owner = [i % self.workers for i in range(len(factor_sets))]
-        indices = range(self.workers)
-
-        def give(index: int) -> int:
-            shard = tuple(factor_sets[i] for i in self.variations_of(index))
-            return self._Call(index, SetFactorSets(shard))
-
-        if self._pool is None:
-            return sum(give(index) for index in indices)
-        return sum(self._pool.map(give, indices))
 
     def variations_of(self, worker: int) -> list[int]:
         """The indices (into ``factor_sets``) of the variations ``worker`` owns."""
@@ -305,12 +303,16 @@ class RolloutEngine:
 
     def _Map(self, request: Request) -> list:
         """Sends ``request`` to every worker (in parallel); the answers in worker order."""
+        return self._MapEach([request] * self.workers)
+
+    def _MapEach(self, requests: list) -> list:
+        """Sends ``requests[i]`` to worker i (in parallel); the answers in worker order."""
         if self._closed:
             raise RuntimeError("RolloutEngine is closed")
         indices = range(self.workers)
         if self._pool is None:
-            return [self._Call(index, request) for index in indices]
-        return list(self._pool.map(lambda index: self._Call(index, request), indices))
+            return [self._Call(index, requests[index]) for index in indices]
+        return list(self._pool.map(lambda index: self._Call(index, requests[index]), indices))
 
     def _Gather(self, per_worker: list[list]) -> list:
         """Per-worker lists (in shard order) -> one list in variation order."""

@@ -73,7 +73,7 @@ class Shard:
                  stop: threading.Event | None = None):
         self._factor_sets = list(factor_sets)
         self._config = config
-        self._variations = None
+        self._built = None  # every variation built so far; the first len(factor_sets) run
         self._stop = stop
 
     def _CheckStop(self) -> None:
@@ -81,25 +81,18 @@ class Shard:
             raise Stopped("the rollout worker was closed")
 
     def _Variations(self):
-        if self._variations is None:
-            from cc_drake.scene import Variation
+        if self._built is None:
+            self._built = []
+            try:
+                self._Fit()
+            except Stopped:  # a closed worker: nothing half-built is kept
+                self._built = None
+                raise
+        return self._built[:len(self._factor_sets)]
 
-            variations = []
-            for factors in self._factor_sets:
-                self._CheckStop()
-                variations.append(Variation(factors, self._config))
-            self._variations = variations
-            self._built = list(variations)
-        return self._variations
-
-    def set_factor_sets(self, factor_sets: Sequence[Factors]) -> int:
-        """Makes the shard hold ``factor_sets``: its built variations become their cubes
-        in place (:meth:`cc_drake.scene.Variation.set_factors`: the episodes of a new
-        build, with no diagram built), any more are built; variations left over are kept
-        (idle) for a later, larger call. Answers how many diagrams were built."""
-        self._factor_sets = list(factor_sets)
-        if self._variations is None:
-            return len(self._Variations())
+    def _Fit(self) -> int:
+        """Gives the built variations the shard's cubes in order, building the ones
+        missing; returns how many were built."""
         from cc_drake.scene import Variation
 
         built = 0
@@ -110,15 +103,24 @@ class Shard:
             else:
                 self._built.append(Variation(factors, self._config))
                 built += 1
-        self._variations = self._built[:len(self._factor_sets)]
         return built
+
+    def warm_up(self) -> int:
+        return len(self._Variations())
+
+    def set_factor_sets(self, factor_sets: Sequence[Factors]) -> int:
+        """Makes the shard hold ``factor_sets``: its built variations become their cubes
+        in place (:meth:`cc_drake.scene.Variation.set_factors`: the episodes of a new
+        build, with no diagram built), any more are built; variations left over are kept
+        (idle) for a later, larger call. Answers how many diagrams were built."""
+        self._factor_sets = list(factor_sets)
+        if self._built is None:
+            return len(self._Variations())
+        return self._Fit()
 
     def where(self) -> str:
         """The process holding this shard, e.g. "pid 4242 on node-3"."""
         return this_process()
-
-    def warm_up(self) -> int:
-        return len(self._Variations())
 
     def run(self, plans: np.ndarray) -> list[list]:
         """Episodes [plan][variation] of this shard."""

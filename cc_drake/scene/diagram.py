@@ -267,7 +267,11 @@ class CubeScene:
         """The per-contact spinning-friction system's default parameters."""
         f, pairs = self.factors, self._SpinningPairs()
         return {"mu_stage": pairs["cube_stage"], "mu_finger": pairs["cube_finger"],
-                "inertia": f.mass * f.size**2 / 6.0}
+                "inertia": self._SpinInertia()}
+
+    def _SpinInertia(self) -> float:
+        """The cube's moment of inertia m·a²/6 (kg·m²) the spinning friction uses."""
+        return self.factors.mass * self.factors.size**2 / 6.0
 
     def _AddForceSystems(self, builder) -> list:
         """Adds spinning friction and the exact link drag (as configured); returns their
@@ -278,7 +282,7 @@ class CubeScene:
             if config.spinning_model == "table":
                 spin = MakeTableSpinningFriction(
                     plant, self.cube_body, mu_spin=self._SpinningPairs()["cube_stage"],
-                    inertia=self.factors.mass * self.factors.size**2 / 6.0)
+                    inertia=self._SpinInertia())
                 contacts = (plant.get_generalized_contact_forces_output_port(self.cube),
                             "contact_force")
             else:
@@ -371,7 +375,6 @@ class CubeScene:
 
     def _AssignFriction(self, stage_copies: list) -> None:
         """Every geometry's Coulomb coefficient and the filters that make each pair exact."""
-        mu = drake_coefficients(self.factors.lateral_friction)
         finger_ids = [g for g in self._ProximityIds(self.robot) if g not in set(stage_copies)]
         spheres = set(self._cube_spheres)
         cube_spheres = [g for g in self._ProximityIds(self.cube) if g in spheres]
@@ -379,9 +382,7 @@ class CubeScene:
         stage_ids = self._ProximityIds(self.stage)
         self._friction_groups = {"cube": cube_ids + cube_spheres, "stage": stage_ids,
                                  "finger_cube": finger_ids, "finger_stage": stage_copies}
-        for group, ids in self._friction_groups.items():
-            for geometry_id in ids:
-                self._SetFriction(geometry_id, getattr(mu, group))
+        self._ApplyFriction()
         filters = (CollisionFilterDeclaration()
                    .ExcludeBetween(GeometrySet(finger_ids), GeometrySet(stage_ids + stage_copies))
                    .ExcludeWithin(GeometrySet(finger_ids))
@@ -392,6 +393,14 @@ class CubeScene:
             filters.ExcludeWithin(GeometrySet(cube_ids + cube_spheres))
         self._filters = [filters]
         self.scene_graph.collision_filter_manager().Apply(filters)
+
+    def _ApplyFriction(self, sg_context=None) -> None:
+        """Every geometry's Coulomb coefficient for ``self.factors``: in the model, or in
+        the SceneGraph Context ``sg_context``."""
+        mu = drake_coefficients(self.factors.lateral_friction)
+        for group, ids in self._friction_groups.items():
+            for geometry_id in ids:
+                self._SetFriction(geometry_id, getattr(mu, group), sg_context)
 
     def _SetFriction(self, geometry_id, mu: float, sg_context=None) -> None:
         """Gives a geometry the Coulomb coefficient ``mu``: in the model, or in the
@@ -450,20 +459,17 @@ class CubeScene:
         filter_manager = scene_graph.collision_filter_manager(sg_context)
         for declaration in self._filters:
             filter_manager.Apply(declaration)
-        mu = drake_coefficients(factors.lateral_friction)
-        for group, ids in self._friction_groups.items():
-            for geometry_id in ids:
-                self._SetFriction(geometry_id, getattr(mu, group), sg_context)
+        self._ApplyFriction(sg_context)
         # As the parser makes it from cube_model_text's <mass> and <inertia>.
         moment = _BoxMoment(factors.mass, size)
         self.cube_body.SetSpatialInertiaInBodyFrame(plant_context, SpatialInertia.MakeFromCentralInertia(
             factors.mass, np.zeros(3), RotationalInertia(moment, moment, moment)))
         plant.mutable_gravity_field().set_gravity_vector([0.0, 0.0, factors.gravity])
         if self.spinning_friction is not None:
-            pairs, inertia = self._SpinningPairs(), factors.mass * size**2 / 6.0
             if self.config.spinning_model == "table":
-                SetTableSpinningFriction(self.spinning_friction, mu_spin=pairs["cube_stage"],
-                                         inertia=inertia, time_step=plant.time_step())
+                SetTableSpinningFriction(self.spinning_friction,
+                                         mu_spin=self._SpinningPairs()["cube_stage"],
+                                         inertia=self._SpinInertia(), time_step=plant.time_step())
             else:
                 self.spinning_friction.SetParameters(
                     self.spinning_friction.GetMyMutableContextFromRoot(context),

@@ -54,28 +54,28 @@ class Variation:
         # The diagram's default Context is the variation (factors and start pose).
         self.simulator = Simulator(self.diagram)
         self.context = self.simulator.get_mutable_context()
-        # Keep copies of the start state only: the parameters never change, and
-        # copying them copies the SceneGraph's proximity engine for nothing.
+        self._SaveStartState()
+
+    def _SaveStartState(self) -> None:
+        """Keeps copies of the start state only: the parameters do not change between
+        episodes, and copying them copies the SceneGraph's proximity engine for nothing."""
         self._initial_discrete_state = self.context.get_discrete_state().Clone()
         self._initial_abstract_state = self.context.get_abstract_state().Clone()
 
     def set_factors(self, factors: Factors) -> None:
         """Makes this variation the cube of ``factors`` without building a diagram:
         its episodes are then bitwise those of ``Variation(factors, config)`` (tested).
-        Costs ~1 ms against ~0.2 s for a new variation (docs/identify.md).
+        Costs ~10 ms against ~0.2 s for a new variation (docs/rollout.md).
 
         The Context gets the cube's mass, edge, friction and start pose, the plant its
         gravity and the table spinning friction its gains
         (:meth:`~cc_drake.scene.diagram.CubeScene.SetFactors`); the start state is saved
-        anew for :meth:`reset`.
+        anew for :meth:`reset`. TypeError (the scene's) for what is not a Factors.
         """
-        if not isinstance(factors, Factors):
-            raise TypeError(f"factors must be a cc_drake.Factors, not {type(factors).__name__}")
         self.reset()
         self.scene.SetFactors(self.context, factors)
         self.factors = factors
-        self._initial_discrete_state = self.context.get_discrete_state().Clone()
-        self._initial_abstract_state = self.context.get_abstract_state().Clone()
+        self._SaveStartState()
 
     def _Build(self) -> None:
         builder = DiagramBuilder()
